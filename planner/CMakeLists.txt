@@ -1,0 +1,1 @@
+# planner: added with the optimizer

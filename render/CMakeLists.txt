@@ -1,0 +1,23 @@
+# render/: off-screen rendering of MuJoCo scenes with OSMesa, PNG output, filmstrips.
+# The only library of the project that touches OpenGL / OSMesa. Binaries linking it must not
+# also link libEGL (see osmesa_context.h).
+add_library(switchopt_render STATIC
+  camera.cc
+  filmstrip.cc
+  osmesa_context.cc
+  png_writer.cc
+  scene_renderer.cc
+)
+# Headers are included as "render/xxx.h", relative to the repository root.
+target_include_directories(switchopt_render PUBLIC ${PROJECT_SOURCE_DIR})
+# PUBLIC: scene_renderer.h includes <mujoco/mujoco.h>; OSMesa must be linked into the final
+# binary directly so that MuJoCo's GL loader finds OSMesaGetProcAddress (dlopen(NULL)).
+target_link_libraries(switchopt_render PUBLIC mujoco::mujoco PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})
+target_compile_features(switchopt_render PUBLIC cxx_std_17)
+
+# Google Benchmark (reports only, never asserts): context setup and 640x480 frame times.
+find_package(benchmark CONFIG QUIET)
+if(benchmark_FOUND)
+  add_executable(render_bench render_bench.cc)
+  target_link_libraries(render_bench PRIVATE switchopt_render benchmark::benchmark_main)
+endif()

@@ -1,0 +1,77 @@
+#include "sim/collision_query.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace switchopt {
+
+std::string CollisionMargins::Validate() const {
+  for (double m : {environment_m, self_m, gripper_target_m})
+    if (!(m >= 0.0 && m < 0.2)) return "collision safety margins must be in [0, 0.2) m";
+  return "";
+}
+
+CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object)
+    : world_(world), margins_(margins) {
+  if (!target_object.empty()) target_body_ = world.ObjectBody(target_object);
+  const mjModel* m = world.model();
+  is_gripper_geom_.assign(m->ngeom, false);
+  for (const std::string& link : GripperLinks()) {
+    const int body = mj_name2id(m, mjOBJ_BODY, link.c_str());
+    for (int g = 0; g < m->ngeom; ++g)
+      if (body >= 0 && m->geom_bodyid[g] == body) is_gripper_geom_[g] = true;
+  }
+}
+
+double CollisionQuery::SafetyMargin(int geom_a, int geom_b, bool self) const {
+  if (self) return margins_.self_m;
+  if (target_body_ >= 0 && is_gripper_geom_[geom_a] && world_.model()->geom_bodyid[geom_b] == target_body_)
+    return margins_.gripper_target_m;
+  return margins_.environment_m;
+}
+
+std::vector<ContactPair> CollisionQuery::Query(const Kinematics& kin, bool with_gradients) const {
+  std::vector<ContactPair> out;
+  Query(kin, with_gradients, &out);
+  return out;
+}
+
+void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const {
+  const mjModel* m = world_.model();
+  mjData* d = kin.data();
+  d->warning[mjWARN_CONTACTFULL].number = 0;
+  mj_collision(m, d);
+  if (d->warning[mjWARN_CONTACTFULL].number > 0)
+    throw std::runtime_error("MuJoCo contact buffer full: collision pairs were dropped (raise nconmax)");
+  out->clear();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const bool robot1 = world_.IsRobotGeom(c.geom1), robot2 = world_.IsRobotGeom(c.geom2);
+    if (!robot1 && !robot2) continue;  // object resting on the table: not the robot's business
+    const bool swap = !robot1;
+    const int a = swap ? c.geom2 : c.geom1, b = swap ? c.geom1 : c.geom2;
+    Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+    if (swap) n = -n;
+    auto it = std::find_if(out->begin(), out->end(), [&](const ContactPair& p) { return p.geom_a == a && p.geom_b == b; });
+    if (it != out->end() && it->distance_m <= c.dist) continue;
+    if (it == out->end()) it = out->insert(out->end(), ContactPair{});
+    ContactPair& p = *it;
+    p.geom_a = a;
+    p.geom_b = b;
+    p.self = robot1 && robot2;
+    p.distance_m = c.dist;
+    p.safety_margin_m = SafetyMargin(a, b, p.self);
+    p.normal = n;
+    const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
+    p.point_a = mid - 0.5 * c.dist * n;
+    p.point_b = mid + 0.5 * c.dist * n;
+  }
+  if (!with_gradients) return;
+  for (ContactPair& p : *out) {
+    const auto Ja = kin.PointJacobian(m->geom_bodyid[p.geom_a], p.point_a);
+    const auto Jb = kin.PointJacobian(m->geom_bodyid[p.geom_b], p.point_b);
+    p.gradient = p.normal.transpose() * (Jb - Ja);
+  }
+}
+
+}  // namespace switchopt

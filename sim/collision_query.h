@@ -1,0 +1,63 @@
+// CollisionQuery: every robot-environment and robot-self geom pair closer than the World's query
+// distance, with signed distance, witness points, normal and the distance gradient with respect to the
+// planning joints (from MuJoCo Jacobians).
+//
+// Sign convention: distance > 0 separated, < 0 penetrating (m). `normal` is the unit world-frame
+// direction from the robot geom (a) to the other geom (b); gradient = n^T (J_b(p_b) - J_a(p_a)).
+// Each geom pair is reported once, with the smallest distance over its contacts.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/kinematics.h"
+
+namespace switchopt {
+
+// Required clearances (m): a pair is a violation when distance < its safety margin. The query distance of
+// the World (default 0.05) must exceed the largest of these, or violations could go unseen.
+struct CollisionMargins {
+  double environment_m = 0.01;     // robot vs table, floor and non-target objects; and robot vs target
+  double self_m = 0.01;            // robot vs robot
+  double gripper_target_m = 0.002; // right palm and fingers vs the target object: grasping means nearly touching
+  std::string Validate() const;    // "" if valid, else a one-line reason
+};
+
+struct ContactPair {
+  int geom_a = -1;  // robot geom
+  int geom_b = -1;  // environment or robot geom
+  bool self = false;
+  double distance_m = 0.0;
+  double safety_margin_m = 0.0;
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // witness on a, world frame
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();  // witness on b, world frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // a -> b
+  Eigen::Matrix<double, 1, kDof> gradient = Eigen::Matrix<double, 1, kDof>::Zero();  // d distance / d q
+  double violation_m() const { return std::max(0.0, safety_margin_m - distance_m); }
+};
+
+class CollisionQuery {
+ public:
+  // `target_object` may be empty (no grasp margin). Throws std::invalid_argument for an unknown object.
+  CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object);
+
+  // Pairs at the configuration `kin` was last set to. With `with_gradients` false the (cheaper) gradient
+  // stays zero. Throws std::runtime_error if MuJoCo's contact buffer overflowed (contacts were dropped).
+  std::vector<ContactPair> Query(const Kinematics& kin, bool with_gradients = true) const;
+  // Same pairs into a caller-owned buffer (no allocation once it has grown).
+  void Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const;
+
+  const CollisionMargins& margins() const { return margins_; }
+  int target_body() const { return target_body_; }
+
+ private:
+  double SafetyMargin(int geom_a, int geom_b, bool self) const;
+
+  const World& world_;
+  CollisionMargins margins_;
+  int target_body_ = -1;
+  std::vector<bool> is_gripper_geom_;
+};
+
+}  // namespace switchopt

@@ -1,0 +1,42 @@
+// Kinematics: forward kinematics and Jacobians of robot frames for the 10-DOF planning group.
+//
+// Owns one mjData, so each thread needs its own Kinematics. Joints outside the planning group stay at the
+// start configuration. All results are in the world frame (== base_footprint).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "models/robot_description.h"
+#include "sim/world.h"
+
+namespace switchopt {
+
+// Rows 0-2: d(position)/dq in m per joint unit; rows 3-5: d(orientation)/dq as angular velocity (rad per
+// joint unit), both in the world frame. Columns in PlanningJointNames order.
+using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
+
+class Kinematics {
+ public:
+  explicit Kinematics(const World& world);
+
+  // Sets the planning joints and recomputes positions, orientations and the quantities Jacobians need
+  // (mj_kinematics + mj_comPos). Everything else queried afterwards refers to this configuration.
+  void SetConfiguration(const JointVector& q);
+  const JointVector& configuration() const { return q_; }
+
+  Pose FramePose(int site) const;               // T_world_frame
+  FrameJacobian Jacobian(int site) const;        // of the site origin
+  // Jacobian of an arbitrary world point rigidly attached to `body` (3 x kDof, m per joint unit).
+  Eigen::Matrix<double, 3, kDof> PointJacobian(int body, const Eigen::Vector3d& p_world) const;
+
+  const World& world() const { return world_; }
+  mjData* data() const { return data_.get(); }
+
+ private:
+  const World& world_;
+  MjDataPtr data_;
+  JointVector q_;
+  mutable std::vector<double> jacp_, jacr_;  // 3 x nv scratch
+};
+
+}  // namespace switchopt

@@ -1,0 +1,191 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/mjcf_builder.h"
+#include "sim/mujoco_errors.h"
+
+namespace switchopt {
+namespace {
+
+constexpr const char* kSceneVfsName = "scene.xml";
+constexpr const char* kMainVfsName = "robot_scene.xml";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read scene file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void AddToVfs(mjVFS* vfs, const char* name, const std::string& text) {
+  if (mj_makeEmptyFileVFS(vfs, name, static_cast<int>(text.size())) != 0)
+    throw std::runtime_error("MuJoCo VFS: cannot add file " + std::string(name));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs, name)], text.data(), text.size());
+}
+
+// Compiles the robot MJCF and the scene text together through MuJoCo's virtual file system.
+mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml, const std::string& scene_path) {
+  std::unique_ptr<mjVFS> vfs(new mjVFS);  // several MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  AddToVfs(vfs.get(), kSceneVfsName, scene_xml);
+  AddToVfs(vfs.get(), kMainVfsName, main_xml);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(kMainVfsName, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) {
+    std::string msg(error);
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    throw std::runtime_error("cannot load scene '" + scene_path + "': " + msg);
+  }
+  return m;
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> AvailableScenes() {
+  std::vector<int> ids;
+  const std::filesystem::path dir = DataDirectory() + "/scenes";
+  const std::regex pattern("scene_([0-9]+)\\.xml");
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    std::smatch match;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, match, pattern)) ids.push_back(std::stoi(match[1]));
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::string ScenePath(int scene_id) {
+  const std::vector<int> ids = AvailableScenes();
+  if (std::find(ids.begin(), ids.end(), scene_id) == ids.end()) {
+    std::string known;
+    for (int id : ids) known += (known.empty() ? "" : ", ") + std::to_string(id);
+    throw std::invalid_argument("unknown scene " + std::to_string(scene_id) + " (known: " + known + ")");
+  }
+  return DataDirectory() + "/scenes/scene_" + std::to_string(scene_id) + ".xml";
+}
+
+World::World(const RobotDescription& robot, const std::string& scene_path) : robot_(robot), scene_path_(scene_path) {
+  InstallMujocoHandlers();
+  const std::string scene_xml = ReadFile(scene_path);
+  try {
+    model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, scene_path);
+  } catch (const MujocoError& e) {
+    throw std::runtime_error("cannot load scene '" + scene_path + "': " + e.what());
+  }
+  IndexPlanningGroup();
+  ClassifyGeoms();
+  SetStartConfiguration();
+  SetQueryDistance(0.05);
+}
+
+std::unique_ptr<World> World::Load(int scene_id) {
+  return std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), ScenePath(scene_id));
+}
+
+World::~World() {
+  if (model_) mj_deleteModel(model_);
+}
+
+MjDataPtr World::NewData() const {
+  MjDataPtr d(mj_makeData(model_));
+  std::copy(start_qpos_.begin(), start_qpos_.end(), d->qpos);
+  return d;
+}
+
+void World::IndexPlanningGroup() {
+  const auto& names = PlanningJointNames();
+  for (int i = 0; i < kDof; ++i) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
+    if (j < 0) throw std::runtime_error("robot model has no planning joint '" + names[i] + "'");
+    planned_qpos_[i] = model_->jnt_qposadr[j];
+    planned_dof_[i] = model_->jnt_dofadr[j];
+    const Joint* urdf_joint = robot_.FindJoint(names[i]);
+    lower_[i] = urdf_joint->lower;
+    upper_[i] = urdf_joint->upper;
+    velocity_[i] = urdf_joint->max_velocity;
+  }
+}
+
+void World::ClassifyGeoms() {
+  // Robot bodies are the robot root's subtree; everything else is environment.
+  const int root = mj_name2id(model_, mjOBJ_BODY, robot_.root_link.c_str());
+  std::vector<bool> robot_body(model_->nbody, false);
+  for (int b = 1; b < model_->nbody; ++b)
+    robot_body[b] = (b == root) || (model_->body_parentid[b] > 0 && robot_body[model_->body_parentid[b]]);
+  is_robot_geom_.assign(model_->ngeom, false);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    is_robot_geom_[g] = robot_body[model_->geom_bodyid[g]];
+    if (!is_robot_geom_[g]) {
+      // Environment: collides with the robot (conaffinity bit 1) and with itself (objects on the table).
+      model_->geom_contype[g] = 2;
+      model_->geom_conaffinity[g] = 3;
+    }
+  }
+  for (int b = 1; b < model_->nbody; ++b) {
+    const int j = model_->body_jntadr[b];
+    if (model_->body_parentid[b] == 0 && j >= 0 && model_->jnt_type[j] == mjJNT_FREE)
+      object_names_.push_back(mj_id2name(model_, mjOBJ_BODY, b));
+  }
+  const int table = mj_name2id(model_, mjOBJ_BODY, "table");
+  if (table < 0) throw std::runtime_error("scene '" + scene_path_ + "' has no body named 'table'");
+  mjData* d = mj_makeData(model_);
+  mj_kinematics(model_, d);
+  table_height_m_ = -1e9;
+  for (int g = 0; g < model_->ngeom; ++g)
+    if (model_->geom_bodyid[g] == table && model_->geom_type[g] == mjGEOM_BOX)
+      table_height_m_ = std::max(table_height_m_, d->geom_xpos[3 * g + 2] + model_->geom_size[3 * g + 2]);
+  mj_deleteData(d);
+}
+
+void World::SetStartConfiguration() {
+  // Not written into qpos0: MuJoCo measures joint angles relative to qpos0, so changing it moves the bodies.
+  start_qpos_.assign(model_->qpos0, model_->qpos0 + model_->nq);
+  for (const auto& [name, value] : StartJointPositions()) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+    if (j < 0) throw std::runtime_error("robot model has no joint '" + name + "'");
+    start_qpos_[model_->jnt_qposadr[j]] = value;
+  }
+}
+
+void World::SetQueryDistance(double distance_m) {
+  query_distance_m_ = distance_m;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (!is_robot_geom_[g]) continue;
+    model_->geom_margin[g] = distance_m;
+    model_->geom_gap[g] = distance_m;
+  }
+  for (int p = 0; p < model_->npair; ++p) {
+    model_->pair_margin[p] = distance_m;
+    model_->pair_gap[p] = distance_m;
+  }
+}
+
+int World::ObjectBody(const std::string& object_name) const {
+  if (std::find(object_names_.begin(), object_names_.end(), object_name) == object_names_.end())
+    throw std::invalid_argument("unknown object '" + object_name + "' (scene has: " + JoinNames(object_names_) + ")");
+  return mj_name2id(model_, mjOBJ_BODY, object_name.c_str());
+}
+
+int World::FrameSite(const std::string& frame_name) const {
+  const int site = mj_name2id(model_, mjOBJ_SITE, frame_name.c_str());
+  if (site < 0) throw std::invalid_argument("unknown frame '" + frame_name + "' (any URDF link name is a frame)");
+  return site;
+}
+
+}  // namespace switchopt

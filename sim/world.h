@@ -1,0 +1,88 @@
+// World: the TIAGo++ and one SceneReplica scene compiled into a single MuJoCo model.
+//
+// World frame = base_footprint (robot at the origin, x toward the table, z up). NewData() starts at the
+// fixed start configuration of every trial (robot) and the scene's resting poses (objects).
+// A World is immutable after construction and may be shared by threads; each thread makes its own
+// mjData through NewData() (or a Kinematics, which owns one).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/robot_description.h"
+#include "models/tiago_setup.h"
+
+namespace switchopt {
+
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+// The scene files shipped in scenes/ ("scene_<id>.xml"), ascending by id.
+std::vector<int> AvailableScenes();
+// Path of a shipped scene; throws std::invalid_argument listing the known ids for an unknown one.
+std::string ScenePath(int scene_id);
+
+class World {
+ public:
+  // Builds robot + scene. Throws std::runtime_error (one line) for a missing or malformed scene file.
+  World(const RobotDescription& robot, const std::string& scene_path);
+  // Convenience: the project's URDF and a shipped scene by id.
+  static std::unique_ptr<World> Load(int scene_id);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const RobotDescription& robot() const { return robot_; }
+  const std::string& scene_path() const { return scene_path_; }
+  MjDataPtr NewData() const;  // at the start configuration, kinematics not yet computed
+  const std::vector<double>& start_qpos() const { return start_qpos_; }  // nq values
+
+  // Planning group (PlanningJointNames order) in MuJoCo's qpos and dof arrays.
+  const std::array<int, kDof>& planned_qpos() const { return planned_qpos_; }
+  const std::array<int, kDof>& planned_dof() const { return planned_dof_; }
+  JointVector lower_limits() const { return lower_; }
+  JointVector upper_limits() const { return upper_; }
+  JointVector velocity_limits() const { return velocity_; }
+
+  bool IsRobotGeom(int geom) const { return is_robot_geom_[geom]; }
+  // Movable scene objects (bodies with a free joint), in scene-file order.
+  const std::vector<std::string>& object_names() const { return object_names_; }
+  // Body id of an object; throws std::invalid_argument listing the scene's objects for an unknown name.
+  int ObjectBody(const std::string& object_name) const;
+  // Site id of a robot frame (any URDF link); throws std::invalid_argument for an unknown frame.
+  int FrameSite(const std::string& frame_name) const;
+  // Height of the table surface (m): the top face of the highest geom of body "table".
+  double table_height_m() const { return table_height_m_; }
+
+  // Sets the sensing distance of the collision query (m): every robot geom's margin and gap and every
+  // self pair's. Contacts farther apart than this are not reported. gap == margin keeps the query free of
+  // contact forces should the model ever be stepped.
+  void SetQueryDistance(double distance_m);
+  double query_distance_m() const { return query_distance_m_; }
+
+ private:
+  void IndexPlanningGroup();
+  void ClassifyGeoms();
+  void SetStartConfiguration();
+
+  RobotDescription robot_;
+  std::string scene_path_;
+  mjModel* model_ = nullptr;
+  std::array<int, kDof> planned_qpos_{};
+  std::array<int, kDof> planned_dof_{};
+  JointVector lower_, upper_, velocity_;
+  std::vector<bool> is_robot_geom_;
+  std::vector<std::string> object_names_;
+  std::vector<double> start_qpos_;
+  double table_height_m_ = 0.0;
+  double query_distance_m_ = 0.0;
+};
+
+}  // namespace switchopt

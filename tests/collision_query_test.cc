@@ -1,0 +1,190 @@
+// CollisionQuery: distances against analytic capsule-box values, gradients against finite differences,
+// the start configuration free of collisions, per-pair margins.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sim/collision_query.h"
+#include "tests/test_scene.h"
+
+namespace switchopt {
+namespace {
+
+// Distance from a point to an oriented box (0 inside).
+double PointBoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Eigen::Matrix3d& R,
+                        const Eigen::Vector3d& half) {
+  const Eigen::Vector3d local = R.transpose() * (p - c);
+  const Eigen::Vector3d outside = (local.cwiseAbs() - half).cwiseMax(0.0);
+  return outside.norm();
+}
+
+// Exact capsule-box distance: the distance to a convex set is convex along the capsule's segment, so a
+// ternary search finds its minimum; subtract the radius.
+double CapsuleBoxDistance(const mjModel* m, const mjData* d, int capsule, int box) {
+  auto pos = [&](int g) { return Eigen::Vector3d(d->geom_xpos + 3 * g); };
+  auto mat = [&](int g) { return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g)); };
+  const Eigen::Vector3d axis = mat(capsule).col(2) * m->geom_size[3 * capsule + 1];
+  const Eigen::Vector3d a = pos(capsule) - axis, b = pos(capsule) + axis;
+  const Eigen::Vector3d half(m->geom_size + 3 * box);
+  auto f = [&](double t) { return PointBoxDistance(a + t * (b - a), pos(box), mat(box), half); };
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 200; ++i) {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    (f(m1) < f(m2) ? hi : lo) = (f(m1) < f(m2) ? m2 : m1);
+  }
+  return f(0.5 * (lo + hi)) - m->geom_size[3 * capsule];
+}
+
+JointVector OfferPose() {
+  JointVector q = StartConfiguration();
+  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
+  for (int i = 0; i < 7; ++i) q[1 + i] = offer[i];
+  return q;
+}
+
+class CollisionQueryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // Two boxes near the offer pose's gripper (0.83, -0.27, 0.88) and a target object.
+    const std::string bodies =
+        "<body name='obstacle'><geom name='obstacle/box' type='box' size='0.05 0.08 0.1' pos='0.86 -0.2 1.0' "
+        "euler='0.3 0.2 0.5'/></body>"
+        "<body name='wall'><geom name='wall/box' type='box' size='0.02 0.3 0.2' pos='0.6 -0.4 0.95'/></body>"
+        "<body name='target' pos='0.9 -0.3 0.8'><freejoint/><geom name='target/box' type='box' size='0.02 0.02 0.05' "
+        "mass='0.2'/></body>";
+    world_ = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq", bodies));
+    world_->SetQueryDistance(0.1);
+  }
+  std::unique_ptr<World> world_;
+};
+
+TEST_F(CollisionQueryTest, CapsuleBoxDistancesAreExact) {
+  Kinematics kin(*world_);
+  CollisionQuery query(*world_, CollisionMargins{}, "target");
+  kin.SetConfiguration(OfferPose());
+  const mjModel* m = world_->model();
+  int checked = 0;
+  for (const ContactPair& p : query.Query(kin)) {
+    // The analytic reference holds for separated pairs (inside the box the point distance is 0).
+    if (m->geom_type[p.geom_a] != mjGEOM_CAPSULE || m->geom_type[p.geom_b] != mjGEOM_BOX || p.distance_m <= 0) continue;
+    EXPECT_NEAR(p.distance_m, CapsuleBoxDistance(m, kin.data(), p.geom_a, p.geom_b), 1e-6)
+        << mj_id2name(m, mjOBJ_GEOM, p.geom_a) << " vs " << mj_id2name(m, mjOBJ_GEOM, p.geom_b);
+    EXPECT_NEAR((p.point_b - p.point_a).dot(p.normal), p.distance_m, 1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+const ContactPair* Find(const std::vector<ContactPair>& pairs, int a, int b) {
+  for (const ContactPair& p : pairs)
+    if (p.geom_a == a && p.geom_b == b) return &p;
+  return nullptr;
+}
+
+TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
+  Kinematics kin(*world_);
+  CollisionQuery query(*world_, CollisionMargins{}, "target");
+  std::mt19937 rng(3);
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    JointVector q = OfferPose();
+    for (int i = 0; i < kArmDof; ++i) q[i] += std::normal_distribution<double>(0.0, 0.15)(rng);
+    q = q.cwiseMax(world_->lower_limits()).cwiseMin(world_->upper_limits());
+    kin.SetConfiguration(q);
+    const std::vector<ContactPair> pairs = query.Query(kin);
+    for (const ContactPair& p : pairs) {
+      // Separated and shallow pairs: the regime the optimizer's linearization relies on. Deep penetrations
+      // are not exact signed distances in MuJoCo (a capsule segment inside a box reports -radius).
+      if (p.distance_m < -0.005 || p.distance_m <= -world_->model()->geom_size[3 * p.geom_a] + 1e-6) continue;
+      for (int c = 0; c < kDof; ++c) {
+        const double h = 1e-6;
+        JointVector qp = q, qm = q;
+        qp[c] += h;
+        qm[c] -= h;
+        kin.SetConfiguration(qp);
+        const auto plus = query.Query(kin, false);
+        kin.SetConfiguration(qm);
+        const auto minus = query.Query(kin, false);
+        const ContactPair* pp = Find(plus, p.geom_a, p.geom_b);
+        const ContactPair* pm = Find(minus, p.geom_a, p.geom_b);
+        if (!pp || !pm) continue;
+        const double forward = (pp->distance_m - p.distance_m) / h, backward = (p.distance_m - pm->distance_m) / h;
+        if (std::abs(forward - backward) > 1e-3 * (1 + std::abs(forward))) continue;  // witness switched: not smooth
+        const double fd = (pp->distance_m - pm->distance_m) / (2 * h);
+        EXPECT_LE(std::abs(fd - p.gradient[c]), 1e-3 * std::max(1.0, std::abs(fd)))
+            << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_a) << " vs " << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_b)
+            << " column " << c << " fd " << fd << " analytic " << p.gradient[c] << " d " << p.distance_m;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 100);
+}
+
+TEST_F(CollisionQueryTest, StartConfigurationIsCollisionFree) {
+  Kinematics kin(*world_);
+  CollisionQuery query(*world_, CollisionMargins{}, "");
+  kin.SetConfiguration(StartConfiguration());
+  for (const ContactPair& p : query.Query(kin))
+    EXPECT_EQ(p.violation_m(), 0.0) << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_a) << " vs "
+                                    << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_b) << " at " << p.distance_m;
+}
+
+TEST_F(CollisionQueryTest, SelfCollisionIsReported) {
+  // Folding the elbow fully drives the forearm into the upper arm/torso region: some self pair must show.
+  Kinematics kin(*world_);
+  CollisionQuery query(*world_, CollisionMargins{}, "");
+  JointVector q = StartConfiguration();
+  q[1] = -1.1;  // arm_1 swings the arm toward the body
+  q[2] = -1.0;
+  q[4] = 2.3;
+  kin.SetConfiguration(q);
+  bool self = false;
+  for (const ContactPair& p : query.Query(kin)) self |= p.self;
+  EXPECT_TRUE(self);
+}
+
+TEST_F(CollisionQueryTest, GripperAgainstTargetGetsTheGraspMargin) {
+  Kinematics kin(*world_);
+  CollisionMargins margins;
+  margins.gripper_target_m = 0.001;
+  CollisionQuery query(*world_, margins, "target");
+  JointVector q = OfferPose();
+  kin.SetConfiguration(q);
+  const int target = world_->ObjectBody("target");
+  bool seen = false;
+  for (const ContactPair& p : query.Query(kin)) {
+    if (world_->model()->geom_bodyid[p.geom_b] != target) continue;
+    const std::string body = mj_id2name(world_->model(), mjOBJ_BODY, world_->model()->geom_bodyid[p.geom_a]);
+    const bool gripper = body.find("gripper_right") == 0;
+    EXPECT_DOUBLE_EQ(p.safety_margin_m, gripper ? 0.001 : margins.environment_m) << body;
+    seen |= gripper;
+  }
+  EXPECT_TRUE(seen);
+}
+
+TEST(ShippedScenes, StartConfigurationIsCollisionFree) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  ASSERT_EQ(AvailableScenes(), (std::vector<int>{10, 25, 27, 33, 148}));
+  for (int id : AvailableScenes()) {
+    World world(robot, ScenePath(id));
+    Kinematics kin(world);
+    CollisionQuery query(world, CollisionMargins{}, "");
+    kin.SetConfiguration(StartConfiguration());
+    for (const ContactPair& p : query.Query(kin))
+      EXPECT_EQ(p.violation_m(), 0.0) << "scene " << id << ": " << mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)
+                                      << " vs " << mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b);
+  }
+}
+
+TEST(CollisionMargins, Validate) {
+  CollisionMargins m;
+  EXPECT_EQ(m.Validate(), "");
+  m.environment_m = -0.1;
+  EXPECT_NE(m.Validate(), "");
+  m.environment_m = std::nan("");
+  EXPECT_NE(m.Validate(), "");
+}
+
+}  // namespace
+}  // namespace switchopt

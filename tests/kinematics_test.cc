@@ -1,0 +1,136 @@
+// Kinematics against the published FK tables (facts tiago_dual.md §8) and Jacobians against finite
+// differences; World construction errors.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sim/kinematics.h"
+#include "tests/test_scene.h"
+
+namespace switchopt {
+namespace {
+
+struct FkRow {
+  const char* frame;
+  double x, y, z, qw, qx, qy, qz;
+};
+
+class KinematicsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world_ = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("kin", ""));
+  }
+  void ExpectTable(const JointVector& q, const std::vector<FkRow>& rows) {
+    Kinematics kin(*world_);
+    kin.SetConfiguration(q);
+    for (const FkRow& r : rows) {
+      const Pose T = kin.FramePose(world_->FrameSite(r.frame));
+      EXPECT_NEAR((T.position - Eigen::Vector3d(r.x, r.y, r.z)).norm(), 0.0, 1e-3) << r.frame;
+      const Eigen::Quaterniond expected(r.qw, r.qx, r.qy, r.qz);
+      EXPECT_LT(T.rotation.angularDistance(expected.normalized()), 0.01) << r.frame;
+    }
+  }
+  std::unique_ptr<World> world_;
+};
+
+JointVector Arm(double torso, std::initializer_list<double> arm) {
+  JointVector q = JointVector::Zero();
+  q[0] = torso;
+  int i = 1;
+  for (double a : arm) q[i++] = a;
+  return q;
+}
+
+TEST_F(KinematicsTest, ZeroPoseMatchesPublishedTable) {
+  ExpectTable(Arm(0.0, {0, 0, 0, 0, 0, 0, 0}),
+              {{"torso_lift_link", -0.0620, 0, 0.8885, 1, 0, 0, 0},
+               {"arm_right_1_link", -0.0364, -0.1900, 0.7175, 0.7071, 0, 0, -0.7071},
+               {"arm_right_4_link", -0.0304, -0.6265, 0.7065, 0.5, -0.5, -0.5, 0.5},
+               {"arm_right_7_link", -0.0574, -0.9385, 0.6865, 0, 0, 0.7071, -0.7071},
+               {"gripper_right_link", -0.0574, -1.0151, 0.6865, 0.5, -0.5, -0.5, -0.5},
+               {"gripper_right_grasping_frame", -0.0574, -1.1351, 0.6865, 0.5, -0.5, 0.5, -0.5}});
+}
+
+TEST_F(KinematicsTest, HomePoseMatchesPublishedTable) {
+  ExpectTable(Arm(0.15, {-1.1, 1.4679, 2.714, 1.7095, -1.5708, 1.37, 0.0}),
+              {{"arm_right_2_link", -0.1567, -0.2293, 0.8365, 0.5830, 0.3381, 0.6210, -0.4001},
+               {"arm_right_5_link", -0.0034, -0.2349, 0.5121, 0.0016, -0.6903, -0.0310, -0.7228},
+               {"arm_right_tool_link", 0.1533, -0.2255, 0.5642, 0.5380, 0.5358, -0.4377, 0.4815},
+               {"gripper_right_link", 0.1580, -0.2240, 0.5944, 0.0384, -0.6899, -0.7194, 0.0709},
+               {"gripper_right_grasping_frame", 0.1764, -0.2182, 0.7129, 0.0015, 0.7593, 0.0310, 0.6500}});
+}
+
+TEST_F(KinematicsTest, OfferPoseWristCentre) {
+  Kinematics kin(*world_);
+  kin.SetConfiguration(Arm(0.15, {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0}));
+  EXPECT_NEAR((kin.FramePose(world_->FrameSite("arm_right_7_link")).position - Eigen::Vector3d(0.6483, -0.2639, 0.7943)).norm(), 0, 1e-3);
+  EXPECT_NEAR((kin.FramePose(world_->FrameSite(kGraspFrame)).position - Eigen::Vector3d(0.8270, -0.2719, 0.8758)).norm(), 0, 1e-3);
+}
+
+// Rotation difference as a rotation vector (world frame): log(R_b R_a^T).
+Eigen::Vector3d RotationDelta(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  const Eigen::AngleAxisd aa(b * a.conjugate());
+  return aa.angle() * aa.axis();
+}
+
+TEST_F(KinematicsTest, JacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(7);
+  Kinematics kin(*world_);
+  const int site = world_->FrameSite(kGraspFrame);
+  for (int trial = 0; trial < 10; ++trial) {
+    JointVector q;
+    for (int i = 0; i < kDof; ++i)
+      q[i] = std::uniform_real_distribution<double>(world_->lower_limits()[i], world_->upper_limits()[i])(rng);
+    kin.SetConfiguration(q);
+    const FrameJacobian J = kin.Jacobian(site);
+    const double h = 1e-6;
+    for (int c = 0; c < kDof; ++c) {
+      JointVector qp = q, qm = q;
+      qp[c] += h;
+      qm[c] -= h;
+      kin.SetConfiguration(qp);
+      const Pose Tp = kin.FramePose(site);
+      kin.SetConfiguration(qm);
+      const Pose Tm = kin.FramePose(site);
+      const Eigen::Vector3d dp = (Tp.position - Tm.position) / (2 * h);
+      const Eigen::Vector3d dr = RotationDelta(Tm.rotation, Tp.rotation) / (2 * h);
+      EXPECT_LT((dp - J.block<3, 1>(0, c)).norm(), 1e-6 + 1e-4 * dp.norm()) << "column " << c;
+      EXPECT_LT((dr - J.block<3, 1>(3, c)).norm(), 1e-6 + 1e-4 * dr.norm()) << "column " << c;
+    }
+  }
+}
+
+TEST_F(KinematicsTest, UnknownFrameAndObjectAreInvalidArguments) {
+  EXPECT_THROW(world_->FrameSite("no_such_link"), std::invalid_argument);
+  EXPECT_THROW(world_->ObjectBody("999_unicorn"), std::invalid_argument);
+}
+
+TEST(World, MalformedSceneFileIsOneLineError) {
+  const std::string path = "/tmp/switchopt_test_malformed.xml";
+  std::ofstream(path) << "<mujoco><worldbody><body name='table'><geom type='box' size='1 1'";
+  try {
+    World world(LoadRobotDescription(DefaultUrdfPath()), path);
+    FAIL() << "accepted a malformed scene";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(World, MissingSceneFileAndUnknownScene) {
+  EXPECT_THROW(World(LoadRobotDescription(DefaultUrdfPath()), "/nonexistent/scene.xml"), std::runtime_error);
+  EXPECT_THROW(ScenePath(123456), std::invalid_argument);
+}
+
+TEST(World, TableHeightAndObjects) {
+  const std::string path = testing::WriteTestScene(
+      "objects", "<body name='box1' pos='0.55 0 0.8'><freejoint/><geom type='box' size='0.03 0.03 0.05' mass='0.3'/></body>");
+  World world(LoadRobotDescription(DefaultUrdfPath()), path);
+  EXPECT_NEAR(world.table_height_m(), 0.75, 1e-9);
+  ASSERT_EQ(world.object_names().size(), 1u);
+  EXPECT_EQ(world.object_names()[0], "box1");
+}
+
+}  // namespace
+}  // namespace switchopt

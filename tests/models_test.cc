@@ -1,0 +1,92 @@
+// RobotDescription: the project's URDF parses with the published joint numbers; bad URDFs are rejected.
+#include <gtest/gtest.h>
+
+#include "models/robot_description.h"
+#include "models/tiago_setup.h"
+
+namespace switchopt {
+namespace {
+
+TEST(RobotDescription, ParsesProjectUrdf) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  EXPECT_EQ(robot.root_link, "base_footprint");
+  for (const std::string& name : PlanningJointNames()) EXPECT_NE(robot.FindJoint(name), nullptr) << name;
+  const Joint* torso = robot.FindJoint("torso_lift_joint");
+  EXPECT_EQ(torso->type, JointType::kPrismatic);
+  EXPECT_DOUBLE_EQ(torso->upper, 0.35);
+  EXPECT_DOUBLE_EQ(torso->max_velocity, 0.07);
+  const Joint* a3 = robot.FindJoint("arm_right_3_joint");
+  EXPECT_NEAR(a3->lower, -0.785398, 1e-9);
+  EXPECT_NEAR(a3->upper, 3.926991, 1e-9);
+  EXPECT_NEAR(robot.FindJoint("arm_right_6_joint")->upper, 1.413717, 1e-9);  // wrist-2010 with F/T
+  EXPECT_EQ(robot.FindJoint("gripper_right_left_finger_joint")->axis, Eigen::Vector3d(-1, 0, 0));
+}
+
+TEST(RobotDescription, MovingLinksUseOnlyCapsulesAndSpheres) {
+  // MuJoCo 2.2.2's box-box distance is wrong: everything that moves relative to the scene boxes must be
+  // a capsule or sphere. The torso is the only exception (boxes), and it never nears the table.
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  for (const Link& link : robot.links) {
+    const bool arm_or_head = link.name.find("arm_") == 0 || link.name.find("gripper_") == 0 ||
+                             link.name.find("head_") == 0 || link.name.find("wrist_") == 0;
+    if (!arm_or_head) continue;
+    for (const CollisionShape& s : link.shapes)
+      EXPECT_TRUE(s.type == ShapeType::kCapsule || s.type == ShapeType::kSphere) << s.name;
+  }
+}
+
+TEST(RobotDescription, TreeOrderParentsFirst) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  ASSERT_EQ(robot.links.size(), robot.joints.size() + 1);
+  for (size_t i = 0; i < robot.joints.size(); ++i) {
+    EXPECT_EQ(robot.joints[i].child_link, robot.links[i + 1].name);
+    bool parent_seen = false;
+    for (size_t k = 0; k <= i; ++k) parent_seen |= robot.links[k].name == robot.joints[i].parent_link;
+    EXPECT_TRUE(parent_seen) << robot.joints[i].name;
+  }
+}
+
+TEST(RobotDescription, RejectsMalformedXml) {
+  EXPECT_THROW(ParseRobotDescription("<robot name='x'><link name='a'>"), std::runtime_error);
+  EXPECT_THROW(ParseRobotDescription("not xml at all"), std::runtime_error);
+}
+
+TEST(RobotDescription, RejectsMovingJointWithoutLimits) {
+  const std::string urdf =
+      "<robot name='r'><link name='a'/><link name='b'/>"
+      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>";
+  try {
+    ParseRobotDescription(urdf);
+    FAIL() << "accepted a revolute joint without limits";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("[j]"), std::string::npos) << e.what();  // urdfdom's reason, one line
+  }
+}
+
+TEST(RobotDescription, RejectsMeshes) {
+  const std::string urdf =
+      "<robot name='r'><link name='a'><collision><geometry><mesh filename='x.stl'/></geometry></collision></link>"
+      "</robot>";
+  EXPECT_THROW(ParseRobotDescription(urdf), std::runtime_error);
+}
+
+TEST(RobotDescription, MissingFileNamesThePath) {
+  try {
+    LoadRobotDescription("/nonexistent/robot.urdf");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
+  }
+}
+
+TEST(TiagoSetup, StartConfigurationIsPalHome) {
+  const JointVector q = StartConfiguration();
+  EXPECT_DOUBLE_EQ(q[0], 0.15);
+  EXPECT_DOUBLE_EQ(q[1], -1.1);
+  EXPECT_DOUBLE_EQ(q[5], -1.5708);
+  EXPECT_DOUBLE_EQ(q[8], 0.0);
+  EXPECT_DOUBLE_EQ(q[9], 0.0);
+}
+
+}  // namespace
+}  // namespace switchopt

@@ -1,0 +1,22 @@
+// Small scene files written by tests, so that sim tests do not depend on the shipped scenes' layout.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace switchopt::testing {
+
+// A table (surface z = 0.75) and the given extra MJCF bodies; returns the file path.
+inline std::string WriteTestScene(const std::string& name, const std::string& extra_bodies) {
+  const std::string path = "/tmp/switchopt_test_" + std::to_string(getpid()) + "_" + name + ".xml";
+  std::ofstream out(path);
+  out << "<mujoco model=\"" << name << "\"><worldbody>\n"
+      << "<body name=\"table\" pos=\"0.8 0 0\"><geom name=\"table/top\" type=\"box\" size=\"0.4565 0.4565 0.02\" "
+         "pos=\"0 0 0.73\"/></body>\n"
+      << extra_bodies << "</worldbody></mujoco>\n";
+  return path;
+}
+
+}  // namespace switchopt::testing

@@ -1,0 +1,8 @@
+add_library(switchopt_cli STATIC flags.cc cmd_fk.cc cmd_scenes.cc)
+target_include_directories(switchopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(switchopt_cli PUBLIC switchopt_sim nlohmann_json::nlohmann_json)
+
+add_executable(switchopt main.cc)
+target_link_libraries(switchopt PRIVATE switchopt_cli)
+# The binary lands at build/switchopt.
+set_target_properties(switchopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

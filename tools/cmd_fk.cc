@@ -1,0 +1,32 @@
+// `switchopt fk`: the pose of one robot frame in the world frame as JSON.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "sim/kinematics.h"
+#include "tools/commands.h"
+
+namespace switchopt {
+
+int RunFk(Flags& flags) {
+  const std::vector<double> joints = flags.DoubleList("joints");
+  const std::string frame = flags.String("frame", kGraspFrame);
+  const long scene = flags.Int("scene", 10, 0, 1 << 30);
+  flags.Finish();
+  if (joints.size() != kArmDof)
+    throw UsageError("--joints needs " + std::to_string(kArmDof) + " comma-separated values (torso, arm 1-7), got " +
+                     std::to_string(joints.size()));
+  auto world = World::Load(static_cast<int>(scene));
+  JointVector q = StartConfiguration();
+  for (int i = 0; i < kArmDof; ++i) q[i] = joints[i];
+  Kinematics kin(*world);
+  kin.SetConfiguration(q);
+  const Pose T = kin.FramePose(world->FrameSite(frame));
+  nlohmann::json out = {{"frame", frame},
+                        {"position", {T.position.x(), T.position.y(), T.position.z()}},
+                        {"quaternion_wxyz", {T.rotation.w(), T.rotation.x(), T.rotation.y(), T.rotation.z()}}};
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace switchopt

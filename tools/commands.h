@@ -1,0 +1,12 @@
+// The subcommands of the `switchopt` binary. Each returns the process exit code; bad input throws
+// UsageError (exit 2), other failures std::exception (exit 1), both caught in main.cc.
+#pragma once
+
+#include "tools/flags.h"
+
+namespace switchopt {
+
+int RunFk(Flags& flags);
+int RunScenes(Flags& flags);
+
+}  // namespace switchopt

@@ -1,0 +1,54 @@
+// switchopt: one binary, COLMAP-style subcommands. `switchopt help` lists them.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <map>
+#include <string>
+
+#include "sim/mujoco_errors.h"
+#include "tools/commands.h"
+
+namespace {
+
+struct Command {
+  int (*run)(switchopt::Flags&);
+  const char* summary;
+};
+
+const std::map<std::string, Command>& Commands() {
+  static const std::map<std::string, Command> commands = {
+      {"fk", {switchopt::RunFk, "forward kinematics of a frame: --joints T,A1..A7 [--frame NAME]"}},
+      {"scenes", {switchopt::RunScenes, "list the scenes and their objects as JSON"}},
+  };
+  return commands;
+}
+
+void PrintUsage(std::FILE* out) {
+  std::fprintf(out, "usage: switchopt <command> [flags]\n\ncommands:\n");
+  for (const auto& [name, c] : Commands()) std::fprintf(out, "  %-8s %s\n", name.c_str(), c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  switchopt::InstallMujocoHandlers();
+  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help")) {
+    PrintUsage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  auto it = Commands().find(argv[1]);
+  if (it == Commands().end()) {
+    std::fprintf(stderr, "switchopt: error: unknown command '%s' (see 'switchopt help')\n", argv[1]);
+    return 2;
+  }
+  try {
+    switchopt::Flags flags(argc, argv, 2);
+    return it->second.run(flags);
+  } catch (const std::invalid_argument& e) {  // UsageError and unknown scene/object/frame
+    std::fprintf(stderr, "switchopt %s: error: %s\n", argv[1], e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "switchopt %s: error: %s\n", argv[1], e.what());
+    return 1;
+  }
+}
