@@ -97,7 +97,7 @@ std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string
   std::ostringstream out;
   out << "<mujoco model=\"" << robot.name << "_scene\">\n"
       << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
-      << "<option timestep=\"0.002\" cone=\"elliptic\" impratio=\"5\"/>\n"
+      << "<option timestep=\"0.002\" cone=\"elliptic\" impratio=\"5\"><flag multiccd=\"enable\"/></option>\n"
       << "<size nconmax=\"400\" njmax=\"1000\"/>\n"
       << "<visual><global offwidth=\"1920\" offheight=\"1080\"/><quality shadowsize=\"4096\"/></visual>\n"
       << "<include file=\"" << scene_file_name << "\"/>\n"

@@ -14,3 +14,6 @@ switchopt_test(collision_query_test collision_query_test.cc)
 
 set(SWITCHOPT_TEST_LIBS switchopt_render)
 switchopt_test(render_test render_test.cc)
+
+set(SWITCHOPT_TEST_LIBS mujoco::mujoco)
+switchopt_test(scenes_test scenes_test.cc)
