@@ -7,12 +7,15 @@ add_library(switchopt_render STATIC
   osmesa_context.cc
   png_writer.cc
   scene_renderer.cc
+  trial_figures.cc
 )
 # Headers are included as "render/xxx.h", relative to the repository root.
 target_include_directories(switchopt_render PUBLIC ${PROJECT_SOURCE_DIR})
 # PUBLIC: scene_renderer.h includes <mujoco/mujoco.h>; OSMesa must be linked into the final
 # binary directly so that MuJoCo's GL loader finds OSMesaGetProcAddress (dlopen(NULL)).
 target_link_libraries(switchopt_render PUBLIC mujoco::mujoco PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})
+# trial_figures.cc draws Worlds and ExecutionResults (sim/ links no GL, so no libEGL comes in).
+target_link_libraries(switchopt_render PUBLIC switchopt_sim)
 target_compile_features(switchopt_render PUBLIC cxx_std_17)
 
 # Google Benchmark (reports only, never asserts): context setup and 640x480 frame times.
@@ -20,4 +23,7 @@ find_package(benchmark CONFIG QUIET)
 if(benchmark_FOUND)
   add_executable(render_bench render_bench.cc)
   target_link_libraries(render_bench PRIVATE switchopt_render benchmark::benchmark_main)
+  # Execution real-time factor and 640x480 filmstrip frame time on scene 10.
+  add_executable(trial_bench trial_bench.cc)
+  target_link_libraries(trial_bench PRIVATE switchopt_render benchmark::benchmark_main)
 endif()

@@ -66,8 +66,12 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
     p.point_a = mid - 0.5 * c.dist * n;
     p.point_b = mid + 0.5 * c.dist * n;
   }
-  if (!with_gradients) return;
-  for (ContactPair& p : *out) {
+  if (with_gradients) AddGradients(kin, out);
+}
+
+void CollisionQuery::AddGradients(const Kinematics& kin, std::vector<ContactPair>* pairs) const {
+  const mjModel* m = world_.model();
+  for (ContactPair& p : *pairs) {
     const auto Ja = kin.PointJacobian(m->geom_bodyid[p.geom_a], p.point_a);
     const auto Jb = kin.PointJacobian(m->geom_bodyid[p.geom_b], p.point_b);
     p.gradient = p.normal.transpose() * (Jb - Ja);

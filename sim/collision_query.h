@@ -48,6 +48,9 @@ class CollisionQuery {
   // Same pairs into a caller-owned buffer (no allocation once it has grown).
   void Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const;
 
+  // Fills the gradients of pairs found earlier at the configuration `kin` is set to now.
+  void AddGradients(const Kinematics& kin, std::vector<ContactPair>* pairs) const;
+
   const CollisionMargins& margins() const { return margins_; }
   int target_body() const { return target_body_; }
 

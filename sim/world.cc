@@ -132,9 +132,9 @@ void World::ClassifyGeoms() {
   for (int g = 0; g < model_->ngeom; ++g) {
     is_robot_geom_[g] = robot_body[model_->geom_bodyid[g]];
     if (!is_robot_geom_[g]) {
-      // Environment: collides with the robot (conaffinity bit 1) and with itself (objects on the table).
+      // Environment: collides with the robot only (conaffinity bit 1); NewPhysicsModel adds bit 2.
       model_->geom_contype[g] = 2;
-      model_->geom_conaffinity[g] = 3;
+      model_->geom_conaffinity[g] = 1;
     }
   }
   for (int b = 1; b < model_->nbody; ++b) {
@@ -174,6 +174,23 @@ void World::SetQueryDistance(double distance_m) {
     model_->pair_margin[p] = distance_m;
     model_->pair_gap[p] = distance_m;
   }
+}
+
+mjModel* World::NewPhysicsModel() const {
+  mjModel* m = mj_copyModel(nullptr, model_);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (is_robot_geom_[g]) {
+      m->geom_margin[g] = 0;
+      m->geom_gap[g] = 0;
+    } else {
+      m->geom_conaffinity[g] = 3;
+    }
+  }
+  for (int p = 0; p < m->npair; ++p) {
+    m->pair_margin[p] = 0;
+    m->pair_gap[p] = 0;
+  }
+  return m;
 }
 
 int World::ObjectBody(const std::string& object_name) const {

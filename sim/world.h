@@ -65,6 +65,12 @@ class World {
   // self pair's. Contacts farther apart than this are not reported. gap == margin keeps the query free of
   // contact forces should the model ever be stepped.
   void SetQueryDistance(double distance_m);
+
+  // A copy of the model for physics (caller owns it: mj_deleteModel): no sensing margins, and environment
+  // geoms colliding with each other (objects rest on the table). The World's own model leaves
+  // environment-environment pairs out, because the distance query never needs them and they are costly
+  // (multi-point box and cylinder contacts of every object on the table at every query).
+  mjModel* NewPhysicsModel() const;
   double query_distance_m() const { return query_distance_m_; }
 
  private:

@@ -11,9 +11,24 @@ set(SWITCHOPT_TEST_LIBS switchopt_sim)
 switchopt_test(models_test models_test.cc)
 switchopt_test(kinematics_test kinematics_test.cc)
 switchopt_test(collision_query_test collision_query_test.cc)
+switchopt_test(executor_test executor_test.cc)
 
 set(SWITCHOPT_TEST_LIBS switchopt_render)
 switchopt_test(render_test render_test.cc)
+switchopt_test(trial_figures_test trial_figures_test.cc)
 
 set(SWITCHOPT_TEST_LIBS mujoco::mujoco)
 switchopt_test(scenes_test scenes_test.cc)
+
+set(SWITCHOPT_TEST_LIBS switchopt_planner)
+switchopt_test(sqp_solver_test sqp_solver_test.cc)
+
+# --- grasp candidates, grasp files, grasp IK (issue 3).
+set(SWITCHOPT_TEST_LIBS switchopt_grasp)
+switchopt_test(grasp_test grasp_test.cc)
+switchopt_test(ik_test ik_test.cc)
+add_dependencies(grasp_test switchopt)  # the CLI tests run the binary
+target_compile_definitions(grasp_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
+find_package(benchmark CONFIG REQUIRED)
+add_executable(grasp_bench bench/grasp_bench.cc)
+target_link_libraries(grasp_bench PRIVATE switchopt_grasp benchmark::benchmark_main)

@@ -1,6 +1,6 @@
-add_library(switchopt_cli STATIC flags.cc cmd_fk.cc cmd_scenes.cc)
+add_library(switchopt_cli STATIC flags.cc trial_flags.cc cmd_fk.cc cmd_scenes.cc cmd_trial.cc cmd_grasps.cc)
 target_include_directories(switchopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(switchopt_cli PUBLIC switchopt_sim nlohmann_json::nlohmann_json)
+target_link_libraries(switchopt_cli PUBLIC switchopt_planner switchopt_grasp switchopt_sim nlohmann_json::nlohmann_json)
 
 add_executable(switchopt main.cc)
 target_link_libraries(switchopt PRIVATE switchopt_cli)

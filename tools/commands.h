@@ -8,5 +8,7 @@ namespace switchopt {
 
 int RunFk(Flags& flags);
 int RunScenes(Flags& flags);
+int RunGrasps(Flags& flags);
+int RunTrialCommand(Flags& flags);
 
 }  // namespace switchopt

@@ -19,6 +19,8 @@ const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
       {"fk", {switchopt::RunFk, "forward kinematics of a frame: --joints T,A1..A7 [--frame NAME]"}},
       {"scenes", {switchopt::RunScenes, "list the scenes and their objects as JSON"}},
+      {"grasps", {switchopt::RunGrasps, "grasp candidates as JSON: --scene S --object O [--count K] [--seed N] [--out FILE]"}},
+      {"trial", {switchopt::RunTrialCommand, "one trial: --scene S --object O --method M [--seed N] [--out DIR]"}},
   };
   return commands;
 }

@@ -1,0 +1,55 @@
+// GenerateGrasps: antipodal parallel-jaw grasp candidates for one scene object, from its primitives.
+//
+// Per object part (a box, cylinder, capsule or sphere geom of the object's body) the graspable closing
+// axes are enumerated (box: each face normal whose width fits; cylinder: a diameter, and the axis when the
+// cylinder is short enough; sphere / capsule: a diameter). A candidate picks a contact midpoint m on the
+// part's mid-plane across the closing axis, an approach direction perpendicular to the closing axis
+// (`rolls` of them, evenly spaced all around it) and a depth of m along the approach inside the pads.
+// It is kept when
+//   * the line through m along the closing axis meets the object at its widest within the pads (antipodal:
+//     no other part of the object reaches further toward a finger within the pad area, 1 mm tolerance),
+//     and width + 2 x clearance <= max opening;
+//   * the open gripper (palm and finger capsules of the URDF, fingers at opening / 2) keeps
+//     target_margin_m from the object and obstacle_margin_m from the table and other objects, and no
+//     other body lies between the pads;
+//   * the closed gripper at the standoff pose (standoff_m back along the approach) keeps the same margins;
+//   * the grasp frame origin is at least min_height_above_table_m above the table surface.
+// Reachability is not considered (that is IK's job). The pool of accepted candidates is thinned to `count`
+// by farthest-point sampling on grasp position plus rotation_weight x rotation angle.
+// Deterministic for a given (world, object, options); the seed changes the set.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "planner/grasp.h"
+#include "sim/world.h"
+
+namespace switchopt {
+
+struct GraspGeneratorOptions {
+  int count = 300;                      // grasps returned (fewer only if the pool ends up smaller)
+  int pool = 3000;                      // accepted candidates to collect before thinning (at least count)
+  int max_contact_samples = 4000;       // contact samples (each tried at `rolls` approaches) before giving up
+  uint64_t seed = 0;
+  int rolls = 12;                       // approach directions per contact, 360°/rolls apart about the closing axis
+  double clearance_m = 0.003;           // per side: opening = object width + 2 x clearance
+  double max_opening_m = 0.09;          // PAL gripper: 2 x 0.045 finger travel
+  double contact_depth_m = 0.045;       // contact midpoint along the grasp-frame x axis: the pad centre ...
+  double contact_depth_tolerance_m = 0.03;  // ... +- this
+  double min_height_above_table_m = 0.02;   // SceneReplica's filter on the grasp position
+  double target_margin_m = 0.0025;      // open gripper vs the grasped object (> CollisionMargins::gripper_target_m)
+  double obstacle_margin_m = 0.0;       // open gripper vs table and other objects (0: no penetration)
+  double antipodal_tolerance_m = 0.001; // how far the object may reach past the contact points within the pads
+  double standoff_m = 0.10;             // stored in the set; the closed gripper must be clear there
+  double rotation_weight_m_per_rad = 0.05;  // farthest-point metric: metres per radian of rotation
+  double ray_spacing_m = 0.0025;        // closing-line spacing over the pad area for curved parts
+
+  std::string Validate() const;  // "" if valid, else a one-line reason
+};
+
+// Throws std::invalid_argument for invalid options or an unknown object (World::ObjectBody), and
+// std::runtime_error for unsupported scene geometry.
+GraspSet GenerateGrasps(const World& world, const std::string& object, const GraspGeneratorOptions& options = {});
+
+}  // namespace switchopt

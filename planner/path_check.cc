@@ -1,0 +1,40 @@
+#include "planner/path_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace switchopt {
+
+PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const PathCheckOptions& options) {
+  PathCheck out;
+  out.min_distance_m = evaluator.options().query_distance_m;
+  Kinematics& kin = evaluator.kinematics();
+  const World& world = evaluator.world();
+  const int site = world.FrameSite(kGraspFrame);
+  std::vector<ContactPair> pairs;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    kin.SetConfiguration(x[i]);
+    const Eigen::Vector3d p0 = kin.FramePose(site).position;
+    kin.SetConfiguration(x[i + 1]);
+    const double cart = (kin.FramePose(site).position - p0).norm();
+    const double joint = (x[i + 1] - x[i]).cwiseAbs().maxCoeff();
+    const int n = std::max({1, static_cast<int>(std::ceil(joint / options.max_joint_step_rad)),
+                            static_cast<int>(std::ceil(cart / options.max_cartesian_step_m))});
+    for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
+      kin.SetConfiguration(x[i] + (static_cast<double>(k) / n) * (x[i + 1] - x[i]));
+      evaluator.collision_query().Query(kin, false, &pairs);
+      ++out.samples;
+      for (const ContactPair& p : pairs) {
+        out.min_distance_m = std::min(out.min_distance_m, p.distance_m);
+        if (p.distance_m < 0 && out.collision_free) {
+          out.collision_free = false;
+          out.first_collision = std::string(mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)) + "|" +
+                                mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b) + " at segment " + std::to_string(i);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,273 @@
+#include "planner/sqp_solver.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/linearized_residuals.h"
+
+namespace switchopt {
+
+std::string SqpOptions::Validate() const {
+  if (!(initial_trust_box > 0 && min_trust_box > 0 && min_trust_box < initial_trust_box &&
+        initial_trust_box <= max_trust_box))
+    return "trust boxes must satisfy 0 < min_trust_box < initial_trust_box <= max_trust_box";
+  if (!(trust_shrink_ratio > 0 && trust_shrink_ratio < 1)) return "trust_shrink_ratio must be in (0, 1)";
+  if (!(trust_expand_ratio >= 1)) return "trust_expand_ratio must be >= 1";
+  if (!(improve_ratio_threshold > 0 && improve_ratio_threshold < 1)) return "improve_ratio_threshold must be in (0, 1)";
+  if (!(min_approx_improve >= 0 && min_approx_improve_frac >= 0)) return "min_approx_improve(_frac) must be >= 0";
+  if (!(initial_penalty > 0 && penalty_increase_ratio > 1 && max_penalty_increases >= 0))
+    return "penalty settings must satisfy initial_penalty > 0, increase ratio > 1, increases >= 0";
+  if (!(constraint_tolerance_m >= 0)) return "constraint_tolerance_m must be >= 0";
+  if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
+  if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
+    return "stagnation_window >= 1, stagnation_rel >= 0 and max_steps >= 1 are required";
+  return "";
+}
+
+// One convexification: the Ceres problem over waypoints 1..N-1 at the linearization point x0.
+struct SqpSolver::Subproblem {
+  ceres::Problem problem;
+  Trajectory x0, x;                       // x holds Ceres' parameter blocks
+  std::vector<JointVector> lower, upper;  // joint and finger bounds per waypoint
+  std::vector<std::pair<AffineResidual*, std::vector<int>>> affine;  // residual, its waypoints
+  std::vector<std::pair<HingeResidual*, int>> hinges;
+};
+
+namespace {
+
+using Block = AffineResidual::Matrix;
+
+Eigen::Matrix<double, kPoseRows, 1> PoseWeights(double w_pos, double w_rot) {
+  Eigen::Matrix<double, kPoseRows, 1> w;
+  w.head<3>().setConstant(std::sqrt(2.0 * w_pos));  // Ceres minimizes 0.5 |r|^2
+  w.tail<9>().setConstant(std::sqrt(2.0 * w_rot));
+  return w;
+}
+
+}  // namespace
+
+SqpSolver::SqpSolver(const World& world, const ProblemOptions& problem, const SqpOptions& options,
+                     const std::string& target_object)
+    : world_(world), problem_(problem), options_(options), evaluator_(world, problem, target_object) {
+  if (const std::string e = problem.Validate(); !e.empty()) throw std::invalid_argument("problem options: " + e);
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("SQP options: " + e);
+}
+
+void SqpSolver::Init(const GraspTarget& target, const Trajectory& x0) {
+  target_ = target;
+  best_ = Snapshot{};
+  best_.terms.cost.goal = INFINITY;
+  Reset(x0);
+}
+
+void SqpSolver::Reset(const Trajectory& x) {
+  if (static_cast<int>(x.size()) != problem_.num_waypoints)
+    throw std::invalid_argument("trajectory has " + std::to_string(x.size()) + " waypoints, expected " +
+                                std::to_string(problem_.num_waypoints));
+  x_ = x;
+  for (int i = 1; i < problem_.num_waypoints; ++i) {  // q_0 is the fixed start: never clamped or moved
+    JointVector lo, hi;
+    WaypointBounds(problem_, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &lo, &hi);
+    for (int k = 0; k < kDof; ++k)
+      if (!std::isfinite(x_[i][k])) throw std::invalid_argument("trajectory contains a non-finite joint value");
+    x_[i] = x_[i].cwiseMax(lo).cwiseMin(hi);
+  }
+  trust_box_ = options_.initial_trust_box;
+  penalty_ = options_.initial_penalty;
+  penalty_increases_ = 0;
+  steps_ = 0;
+  converged_ = false;
+  terms_ = evaluator_.Evaluate(x_, target_);
+  UpdateBest();
+}
+
+void SqpSolver::SetTarget(const GraspTarget& target) {
+  target_ = target;
+  const Trajectory x = x_;
+  const int steps = steps_;
+  const double box = trust_box_, penalty = penalty_;
+  const int increases = penalty_increases_;
+  Reset(x);  // moves the fingers onto the new schedule and re-evaluates
+  steps_ = steps;
+  trust_box_ = box;
+  penalty_ = penalty;
+  penalty_increases_ = increases;
+}
+
+void SqpSolver::SetTrajectory(const Trajectory& x) { Reset(x); }
+
+void SqpSolver::UpdateBest() {
+  if (terms_.merit() < best_.terms.merit()) best_ = Snapshot{x_, target_, terms_, steps_};
+}
+
+std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
+  const ProblemOptions& o = problem_;
+  const int n = o.num_waypoints, sw = o.standoff_waypoint();
+  auto sub = std::make_unique<Subproblem>();
+  sub->x0 = x_;
+  sub->x = x_;
+  std::vector<const WaypointState*> s(n);
+  for (int i = 0; i < n; ++i) s[i] = &evaluator_.Waypoint(i, x_[i], /*with_gradients=*/true);
+  for (int i = 1; i < n; ++i) sub->problem.AddParameterBlock(sub->x[i].data(), kDof);
+
+  auto add = [&](Eigen::VectorXd r0, std::vector<Block> blocks, std::vector<int> wps) {
+    std::vector<JointVector> x0;
+    std::vector<double*> params;
+    for (int w : wps) {
+      x0.push_back(sub->x0[w]);
+      params.push_back(sub->x[w].data());
+    }
+    auto* cost = new AffineResidual(std::move(r0), std::move(blocks), std::move(x0));
+    sub->problem.AddResidualBlock(cost, nullptr, params);
+    sub->affine.push_back({cost, wps});
+  };
+  const double sv = std::sqrt(2.0 * o.w_velocity);
+  const Eigen::Matrix<double, kPoseRows, 1> wc_diag = PoseWeights(o.w_cartesian_pos, o.w_cartesian_rot);
+  const auto wc = wc_diag.asDiagonal();
+  for (int i = 1; i < n; ++i) {
+    const Block I = sv * Block::Identity(kDof, kDof);
+    const Eigen::VectorXd r0v = sv * (x_[i] - x_[i - 1]);
+    const Eigen::VectorXd r0c = wc * ComputePoseResidual(s[i]->T_world_grasp, s[i - 1]->T_world_grasp);
+    const Block Ai = wc * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian);
+    if (i == 1) {  // q_0 is constant
+      add(r0v, {I}, {1});
+      add(r0c, {Ai}, {1});
+    } else {
+      add(r0v, {I, Block(-I)}, {i, i - 1});
+      add(r0c, {Ai, Block(-(wc * ComputePoseResidualJacobian(s[i - 1]->T_world_grasp, s[i - 1]->jacobian)))}, {i, i - 1});
+    }
+  }
+  auto add_pose = [&](int i, const Pose& T_target, double w_pos, double w_rot) {
+    const Eigen::Matrix<double, kPoseRows, 1> w_diag = PoseWeights(w_pos, w_rot);
+    const auto w = w_diag.asDiagonal();
+    add(w * ComputePoseResidual(s[i]->T_world_grasp, T_target), {Block(w * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian))}, {i});
+  };
+  add_pose(n - 1, target_.T_world_grasp, o.w_goal_pos, o.w_goal_rot);
+  add_pose(sw, target_.T_world_standoff, o.w_standoff_pos, o.w_standoff_rot);
+
+  for (int i = 1; i < n; ++i) {
+    for (const ContactPair& p : s[i]->contacts) {
+      auto* hinge = new HingeResidual(p.safety_margin_m - p.distance_m, p.gradient, x_[i], std::sqrt(2.0 * penalty_));
+      sub->problem.AddResidualBlock(hinge, nullptr, sub->x[i].data());
+      sub->hinges.push_back({hinge, i});
+    }
+  }
+  sub->lower.resize(n);
+  sub->upper.resize(n);
+  for (int i = 1; i < n; ++i)
+    WaypointBounds(o, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &sub->lower[i], &sub->upper[i]);
+  return sub;
+}
+
+double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
+  for (int i = 1; i < problem_.num_waypoints; ++i) {
+    sub->x[i] = sub->x0[i];
+    for (int k = 0; k < kDof; ++k) {
+      sub->problem.SetParameterLowerBound(sub->x[i].data(), k, std::max(sub->lower[i][k], sub->x0[i][k] - trust_box_));
+      sub->problem.SetParameterUpperBound(sub->x[i].data(), k, std::min(sub->upper[i][k], sub->x0[i][k] + trust_box_));
+    }
+  }
+  ceres::Solver::Options opts;
+  opts.minimizer_type = ceres::TRUST_REGION;
+  opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;  // the normal equations are block-tridiagonal
+  opts.max_num_iterations = options_.subproblem_iterations;
+  opts.num_threads = 1;
+  opts.logging_type = ceres::SILENT;
+  opts.function_tolerance = 1e-10;
+  opts.gradient_tolerance = 1e-12;
+  opts.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary summary;
+  ceres::Solve(opts, &sub->problem, &summary);
+  *x_new = sub->x;
+  // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
+  // squared linearized hinges).
+  if (summary.termination_type == ceres::FAILURE) return 0.0;
+  return summary.initial_cost - summary.final_cost;
+}
+
+void SqpSolver::OnConvexificationConverged() {
+  if (terms_.max_violation_m > options_.constraint_tolerance_m && penalty_increases_ < options_.max_penalty_increases) {
+    penalty_ *= options_.penalty_increase_ratio;
+    ++penalty_increases_;
+    trust_box_ = options_.initial_trust_box;
+    return;
+  }
+  converged_ = true;
+}
+
+StepResult SqpSolver::Step() {
+  if (converged_) return Result(false, 0);
+  ++steps_;
+  std::unique_ptr<Subproblem> sub = Linearize();
+  const double phi_old = Phi(terms_);
+  for (int solves = 1;; ++solves) {
+    Trajectory x_new;
+    const double approx_improve = SolveSubproblem(sub.get(), &x_new);
+    if (approx_improve < std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old)) {
+      OnConvexificationConverged();
+      return Result(false, solves);
+    }
+    const MeritTerms t = evaluator_.Evaluate(x_new, target_);
+    const double exact_improve = phi_old - Phi(t);
+    if (exact_improve > 0 && exact_improve / approx_improve >= options_.improve_ratio_threshold) {
+      x_ = std::move(x_new);
+      terms_ = t;
+      trust_box_ = std::min(trust_box_ * options_.trust_expand_ratio, options_.max_trust_box);
+      UpdateBest();
+      return Result(true, solves);
+    }
+    trust_box_ *= options_.trust_shrink_ratio;
+    if (trust_box_ < options_.min_trust_box) {
+      OnConvexificationConverged();
+      return Result(false, solves);
+    }
+  }
+}
+
+StepResult SqpSolver::Result(bool accepted, int subproblems) const {
+  StepResult r;
+  r.step = steps_;
+  r.merit = terms_.merit();
+  r.cost = terms_.cost.total();
+  r.violation = terms_.violation_l2;
+  r.penalized_merit = Phi(terms_);
+  r.accepted = accepted;
+  r.trust_box = trust_box_;
+  r.penalty = penalty_;
+  r.converged = converged_;
+  r.subproblems = subproblems;
+  return r;
+}
+
+SolveSummary SqpSolver::SolveUntilStagnation(const std::function<void(const StepResult&)>& on_step, int max_steps) {
+  if (max_steps < 0) max_steps = options_.max_steps;
+  SolveSummary summary;
+  std::vector<double> best_history;
+  for (;;) {
+    const StepResult r = Step();
+    ++summary.steps;
+    if (on_step) on_step(r);
+    best_history.push_back(best_.terms.merit());
+    if (r.converged) {
+      summary.termination = "converged";
+      break;
+    }
+    const int w = options_.stagnation_window;
+    if (static_cast<int>(best_history.size()) > w) {
+      const double before = best_history[best_history.size() - 1 - w], now = best_history.back();
+      if (before - now < std::max(1e-7, options_.stagnation_rel * now)) {
+        summary.termination = "stagnation";
+        break;
+      }
+    }
+    if (summary.steps >= max_steps) {
+      summary.termination = "max_steps";
+      break;
+    }
+  }
+  summary.best_merit = best_.terms.merit();
+  return summary;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,36 @@
+// Strategy: how a method handles the grasp targets (paper §III-C). Strategies talk to the solver only
+// through its step-by-step interface and leave their trace in ctx.recorder.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "planner/trial_context.h"
+
+namespace switchopt {
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  // Runs the method from the initial target ctx.candidate_order.front() (reachable) to its own stopping
+  // rule. Returns the termination reason. The trial's answer is ctx.recorder.best().
+  virtual std::string Run(TrialContext& ctx) = 0;
+};
+
+// Single-Goal TrajOpt: the initial target, optimized until stagnation.
+class SingleGoalStrategy : public Strategy {
+ public:
+  std::string Run(TrialContext& ctx) override;
+};
+
+// Multi-Goal TrajOpt (random sequential): at stagnation, restart from scratch toward the next reachable
+// candidate of the seeded order, until every candidate has been tried; the best result is kept.
+class MultiGoalStrategy : public Strategy {
+ public:
+  std::string Run(TrialContext& ctx) override;
+};
+
+// "single", "multi", "switchopt", "switchopt-noexplore", "switchopt-fullseed".
+std::unique_ptr<Strategy> MakeStrategy(const std::string& method);
+
+}  // namespace switchopt

@@ -1,0 +1,138 @@
+#include "planner/switchopt_strategy.h"
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "planner/candidate_evaluator.h"
+#include "planner/switchopt_rules.h"
+
+namespace switchopt {
+namespace {
+
+// The state of one SwitchOpt run; one method per part of Algorithm 1.
+class SwitchOptRun {
+ public:
+  explicit SwitchOptRun(TrialContext& ctx)
+      : ctx_(ctx),
+        o_(EffectiveOptions(ctx.options)),
+        n_(ctx.options.problem.num_waypoints),
+        candidates_(ctx.world, ctx.options.problem, ctx.options.object, ctx.threads()),
+        b_cold_(o_.b_cold_initial) {}
+
+  std::string Run() {
+    current_ = ctx_.candidate_order.front();
+    StartOn(current_, ctx_.Seed(current_));  // line 1-3
+    for (int t = 1; t <= o_.n_it; ++t) {
+      Step();                                // lines 5-6
+      if (cooldown_ > 0) {                   // lines 7-9
+        --cooldown_;
+        continue;
+      }
+      ConsiderSwitch(t);                     // lines 10-20
+    }
+    Refine();                                // line 21
+    return "budget";
+  }
+
+ private:
+  static SwitchOptOptions EffectiveOptions(const TrialOptions& options) {
+    SwitchOptOptions o = options.switchopt;
+    if (options.method == "switchopt-noexplore") o.epsilon_explore = 0.0;
+    if (options.method == "switchopt-fullseed") o.full_seed = true;
+    return o;
+  }
+
+  void StartOn(int candidate, const Trajectory& x) {
+    ctx_.solver.Init(ctx_.Target(candidate), x);
+    ctx_.recorder.ConsiderCurrent(ctx_.solver);
+    merits_ = {ctx_.solver.merit()};
+    learn_cold_slope_ = true;
+  }
+
+  void Step() {
+    const StepResult r = ctx_.solver.Step();
+    ctx_.recorder.OnStep(r, ctx_.solver);
+    merits_.push_back(r.merit);
+    // b_cold: the log-slope of the first w_slope steps after a (re)start, i.e. how a fresh target's merit
+    // actually falls. Before the first such measurement it is b_cold_initial.
+    if (learn_cold_slope_ && static_cast<int>(merits_.size()) > o_.w_slope) {
+      b_cold_ = std::min(0.0, LogMeritSlope(merits_, o_.w_slope + 1));
+      learn_cold_slope_ = false;
+    }
+  }
+
+  void ConsiderSwitch(int t) {
+    const int s_t = ShrinkingTail(t, n_, o_.n_it, ctx_.options.problem.standoff_from_end);
+    const int h = HorizonFromTail(s_t, o_);
+    const double m_stay = PredictMerit(merits_.back(), LogMeritSlope(merits_, o_.w_slope), h);
+    // Drawn at every decision point, so the exploration stream does not depend on the candidates' scores.
+    const bool explore = std::uniform_real_distribution<double>(0.0, 1.0)(ctx_.rng) < o_.epsilon_explore;
+    CandidateScoring scoring;
+    scoring.first_free = o_.full_seed ? 1 : std::max(1, n_ - s_t);
+    scoring.cold_factor = std::exp(b_cold_ * h);
+    scoring.switch_cost = o_.lambda_sw * static_cast<double>(s_t) / n_;
+    scoring.rho_tail = o_.rho_tail;
+    scoring.rho_ik = o_.rho_ik;
+    scoring.q_ik_current = ctx_.ik.Get(current_).q_grasp;
+    // Without exploration only a candidate below M_stay - M_thresh matters, and none can be below the
+    // switch cost: skip the evaluation when that is already out of reach.
+    const double cutoff = explore ? std::numeric_limits<double>::infinity() : m_stay - SwitchThreshold(m_stay, o_);
+    if (!explore && cutoff <= scoring.switch_cost) return;
+    const CandidateScore best = candidates_.Best(ctx_.solver.trajectory(), Alternatives(), scoring, cutoff);
+    if (!best.valid) return;
+    const bool decision = DecisionSwitch(best.m_hat, m_stay, o_);
+    if (!decision && !explore) return;
+    ctx_.recorder.OnSwitch(Index(current_), Index(best.candidate), decision ? "decision" : "exploration");
+    current_ = best.candidate;
+    StartOn(current_, best.x);  // new goal and standoff; the SQP re-initialized at the rebuilt trajectory
+    cooldown_ = std::max(h, o_.w_slope);
+  }
+
+  // Every reachable candidate but the current one (IK on demand: all of them at the first look).
+  std::vector<CandidateInput> Alternatives() {
+    if (!prefetched_) {
+      std::vector<int> all(ctx_.grasps.grasps.size());
+      std::iota(all.begin(), all.end(), 0);
+      ctx_.ik.Prefetch(all, ctx_.threads());
+      for (int c : all) {
+        const IkSolution& s = ctx_.ik.Get(c);
+        if (s.reachable) reachable_.push_back({c, ctx_.Target(c), s.q_standoff, s.q_grasp});
+      }
+      prefetched_ = true;
+    }
+    std::vector<CandidateInput> out;
+    for (const CandidateInput& in : reachable_)
+      if (in.candidate != current_) out.push_back(in);
+    return out;
+  }
+
+  void Refine() {
+    const Snapshot best = ctx_.recorder.best();
+    ctx_.solver.Init(best.target, best.x);
+    ctx_.solver.SolveUntilStagnation([&](const StepResult& r) { ctx_.recorder.OnStep(r, ctx_.solver); },
+                                     o_.refine_max_steps);
+  }
+
+  int Index(int candidate) const { return ctx_.grasps.grasps[candidate].index; }
+
+  TrialContext& ctx_;
+  SwitchOptOptions o_;
+  int n_;
+  CandidateEvaluator candidates_;
+  double b_cold_;
+  int current_ = -1;
+  int cooldown_ = 0;
+  std::vector<double> merits_;  // since the last (re)start
+  bool learn_cold_slope_ = true;
+  bool prefetched_ = false;
+  std::vector<CandidateInput> reachable_;
+};
+
+}  // namespace
+
+std::string SwitchOptStrategy::Run(TrialContext& ctx) {
+  return SwitchOptRun(ctx).Run();
+}
+
+}  // namespace switchopt

@@ -1,0 +1,63 @@
+// TrajectoryEvaluator: exact (nonlinear) costs, constraint violations and merit of a trajectory (paper
+// eqs. 1-7), with per-waypoint kinematics and collision results cached by configuration: a waypoint whose q
+// did not change since the last call is not recomputed (so a SwitchOpt candidate pays only for its tail).
+//
+// Owns a Kinematics (one mjData): one evaluator per thread.
+#pragma once
+
+#include <vector>
+
+#include "planner/pose_residual.h"
+#include "planner/trajectory.h"
+#include "sim/collision_query.h"
+
+namespace switchopt {
+
+struct WaypointState {
+  JointVector q;
+  Pose T_world_grasp;
+  FrameJacobian jacobian;
+  std::vector<ContactPair> contacts;  // pairs within the query distance
+  bool with_gradients = false;
+  bool valid = false;
+};
+
+struct CostBreakdown {
+  double velocity = 0, cartesian = 0, goal = 0, standoff = 0;  // weighted terms of eq. 1
+  double total() const { return velocity + cartesian + goal + standoff; }
+};
+
+struct MeritTerms {
+  CostBreakdown cost;
+  double violation_l2 = 0;     // ||g(x)||_2 over all waypoints and pairs (m)
+  double violation_l1 = 0;     // sum of violations (m): the SQP's exact penalty
+  double max_violation_m = 0;
+  double min_distance_m = 1e9; // smallest reported pair distance (query distance if none closer)
+  double merit() const { return cost.total() + violation_l2; }  // eq. 7
+};
+
+class TrajectoryEvaluator {
+ public:
+  TrajectoryEvaluator(const World& world, const ProblemOptions& options, const std::string& target_object);
+
+  // Kinematics and contacts of waypoint i at q (cached per index by exact q, and by gradient need).
+  const WaypointState& Waypoint(int i, const JointVector& q, bool with_gradients);
+  MeritTerms Evaluate(const Trajectory& x, const GraspTarget& target);
+  // Costs only (no collision queries), for callers that know the distances already.
+  CostBreakdown Costs(const Trajectory& x, const GraspTarget& target);
+
+  const ProblemOptions& options() const { return options_; }
+  const World& world() const { return world_; }
+  Kinematics& kinematics() { return kin_; }
+  const CollisionQuery& collision_query() const { return query_; }
+
+ private:
+  const World& world_;
+  ProblemOptions options_;
+  Kinematics kin_;
+  CollisionQuery query_;
+  int grasp_site_;
+  std::vector<WaypointState> cache_;
+};
+
+}  // namespace switchopt

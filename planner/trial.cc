@@ -1,0 +1,83 @@
+#include "planner/trial.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "planner/path_check.h"
+#include "planner/strategy.h"
+
+namespace switchopt {
+
+std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t seed, int count) {
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(MixSeed(MixSeed(static_cast<uint64_t>(scene), HashString(object)), seed));
+  std::shuffle(order.begin(), order.end(), rng);
+  return order;
+}
+
+namespace {
+
+// Moves the first reachable candidate of `order` to the front; throws NoReachableGrasp if there is none.
+void PutInitialTargetFirst(IkCache& ik, const TrialOptions& o, std::vector<int>* order) {
+  for (size_t i = 0; i < order->size(); ++i) {
+    if (ik.Get((*order)[i]).reachable) {
+      std::rotate(order->begin(), order->begin() + i, order->begin() + i + 1);
+      return;
+    }
+  }
+  throw NoReachableGrasp("no reachable grasp candidate for " + o.object + " in scene " + std::to_string(o.scene) +
+                         " (" + std::to_string(order->size()) + " candidates failed IK)");
+}
+
+void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, TrialResult* r) {
+  const Snapshot& best = rec.best();
+  r->best_merit = best.terms.merit();
+  r->final_merit = best.terms.merit();
+  r->final_target = best.target.index;
+  r->trajectory = best.x;
+  r->time_to_best_ms = rec.time_to_best_ms();
+  r->iterations = rec.iterations();
+  r->history = std::move(rec.history());
+  r->switches = std::move(rec.switches());
+  const PathCheck check = CheckPath(solver.evaluator(), best.x);
+  r->collision_free = check.collision_free;
+  r->min_distance_m = check.min_distance_m;
+  r->success = r->final_merit <= o.success_merit && check.collision_free;
+}
+
+}  // namespace
+
+TrialResult RunTrial(const World& world, const TrialOptions& options) {
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
+  world.ObjectBody(options.object);  // unknown object: std::invalid_argument naming the scene's objects
+  GraspGeneratorOptions gen;
+  gen.count = options.grasps;
+  gen.seed = options.grasp_seed;
+  const GraspSet grasps = GenerateGrasps(world, options.object, gen);
+
+  const auto start = std::chrono::steady_clock::now();
+  IkCache ik(world, grasps, options.problem.margins, options.ik, options.seed);
+  TrialResult r;
+  r.scene = options.scene;
+  r.object = options.object;
+  r.method = options.method;
+  r.seed = static_cast<long>(options.seed);
+  r.grasps = static_cast<int>(grasps.grasps.size());
+  std::vector<int> order = CandidateOrder(options.scene, options.object, options.seed, r.grasps);
+  PutInitialTargetFirst(ik, options, &order);
+
+  SqpSolver solver(world, options.problem, options.sqp, options.object);
+  TrialRecorder recorder(start);
+  std::mt19937_64 rng(MixSeed(options.seed, HashString("strategy")));
+  TrialContext ctx{world, grasps, ik, solver, recorder, rng, options, order};
+  r.initial_target = grasps.grasps[order.front()].index;
+  r.initial_trajectory = ctx.Seed(order.front());
+  r.termination = MakeStrategy(options.method)->Run(ctx);
+  r.time_to_finish_ms = recorder.ElapsedMs();
+  r.reachable_checked = ik.computed();
+  FillOutcome(options, recorder, solver, &r);
+  return r;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,24 @@
+// RunTrial: one (scene, object, method, seed) trial: grasp set, per-trial IK cache, the method's strategy
+// on the SQP solver, then the collision check of the answer. Times are wall-clock from the start of
+// optimization (after the grasp set exists: the paper's grasp sets are precomputed), IK included.
+#pragma once
+
+#include "planner/trial_options.h"
+#include "planner/trial_result.h"
+#include "sim/world.h"
+
+namespace switchopt {
+
+struct NoReachableGrasp : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The World must have options.problem.query_distance_m as its query distance. Throws std::invalid_argument
+// for invalid options or an unknown object, NoReachableGrasp when no candidate passes IK.
+TrialResult RunTrial(const World& world, const TrialOptions& options);
+
+// The seeded order of candidate positions a trial considers; depends on (scene, object, seed) only, so
+// every method of a trial starts from the same initial target (the first reachable one).
+std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t seed, int count);
+
+}  // namespace switchopt

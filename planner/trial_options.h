@@ -1,0 +1,39 @@
+// TrialOptions: one trial = (scene, object, method, seed) plus every solver setting, each with one home.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/grasp_generator.h"
+#include "planner/ik.h"
+#include "planner/problem_options.h"
+#include "planner/sqp_solver.h"
+#include "planner/switchopt_options.h"
+
+namespace switchopt {
+
+// The methods of paper §III-C.
+const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed
+
+struct TrialOptions {
+  int scene = 10;
+  std::string object = "035_power_drill";
+  std::string method = "switchopt";
+  uint64_t seed = 0;
+  int grasps = 300;              // K: candidates per object (paper: 300)
+  uint64_t grasp_seed = 0;       // the grasp set is fixed per object (like the paper's precomputed set)
+  int threads = 0;               // candidate evaluation and IK prefetch; 0 = all cores
+  double success_merit = 0.03;   // paper §III-D
+  ProblemOptions problem;
+  SqpOptions sqp;
+  IkOptions ik;
+  SwitchOptOptions switchopt;
+  std::string Validate() const;  // "" if valid, else a one-line reason
+};
+
+// A 64-bit mix of the inputs (splitmix64), for RNG streams that depend only on what they name.
+uint64_t MixSeed(uint64_t a, uint64_t b);
+uint64_t HashString(const std::string& s);
+
+}  // namespace switchopt

@@ -1,0 +1,62 @@
+// TrialResult: everything one trial produced, as plain data. Serialized to JSON in one place
+// (trial_result_json.cc); the CLI, the bench and the report all read and write it through that.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/trajectory.h"
+
+namespace switchopt {
+
+struct SwitchRecord {
+  int iteration = 0;
+  int from = -1, to = -1;   // grasp candidate indices
+  std::string kind;         // "decision" (predicted to pay off) or "exploration" (epsilon draw) or "restart"
+};
+
+// One row of merit.csv: the state after one SQP step.
+struct IterationRecord {
+  int iteration = 0;        // global SQP step count within the trial (1-based)
+  double wall_ms = 0;       // since the start of the trial (IK included)
+  double merit = 0, cost = 0, violation = 0;  // eq. 7, J, ||g||_2
+  int target = -1;
+};
+
+// Outcome of executing the final trajectory in MuJoCo physics (sim/executor.h); absent with --no-execute.
+struct ExecutionSummary {
+  bool success = false;
+  bool collision = false;
+  std::vector<std::string> collisions;
+  double max_joint_tracking_error = 0;
+  double max_cartesian_tracking_error_m = 0;
+  int finger_object_contacts_after_close = 0;
+  double object_height_gain_m = 0;
+  bool object_between_fingers = false;
+  double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
+};
+
+struct TrialResult {
+  int scene = 0;
+  std::string object, method;
+  long seed = 0;
+  int grasps = 0;                    // candidates in the set (K)
+  int reachable_checked = 0;         // candidates whose IK the trial computed
+  int initial_target = -1, final_target = -1;
+  double best_merit = 0, final_merit = 0;
+  double time_to_best_ms = 0, time_to_finish_ms = 0;
+  int iterations = 0;
+  std::vector<SwitchRecord> switches;
+  bool success = false;              // merit <= threshold and collision-free
+  bool collision_free = false;       // waypoints and straight segments between them (<= 1 cm / 2 deg)
+  double min_distance_m = 0;         // smallest robot-scene/self distance along the checked path
+  std::string termination;
+  Trajectory trajectory;             // the final (best-restored) trajectory
+  Trajectory initial_trajectory;     // the first seed (for plan.png)
+  std::vector<IterationRecord> history;
+  std::optional<ExecutionSummary> execution;
+  std::string error;                 // non-empty when the trial could not run (e.g. no reachable grasp)
+};
+
+}  // namespace switchopt

@@ -1,0 +1,134 @@
+#include "planner/trial_result_json.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace switchopt {
+namespace {
+
+using nlohmann::json;
+
+json TrajectoryJson(const Trajectory& x) {
+  json rows = json::array();
+  for (const JointVector& q : x) rows.push_back(std::vector<double>(q.data(), q.data() + kDof));
+  return rows;
+}
+
+Trajectory TrajectoryFromJson(const json& rows, const char* field) {
+  Trajectory x;
+  for (const json& row : rows) {
+    if (!row.is_array() || row.size() != kDof)
+      throw std::runtime_error(std::string("result field '") + field + "' rows must have " + std::to_string(kDof) + " values");
+    JointVector q;
+    for (int k = 0; k < kDof; ++k) {
+      q[k] = row[k].get<double>();
+      if (!std::isfinite(q[k])) throw std::runtime_error(std::string("result field '") + field + "' has a non-finite value");
+    }
+    x.push_back(q);
+  }
+  return x;
+}
+
+json ExecutionJson(const ExecutionSummary& e) {
+  return {{"success", e.success},
+          {"collision", e.collision},
+          {"collisions", e.collisions},
+          {"max_joint_tracking_error", e.max_joint_tracking_error},
+          {"max_cartesian_tracking_error_m", e.max_cartesian_tracking_error_m},
+          {"finger_object_contacts_after_close", e.finger_object_contacts_after_close},
+          {"object_height_gain_m", e.object_height_gain_m},
+          {"object_between_fingers", e.object_between_fingers},
+          {"sim_time_s", e.sim_time_s},
+          {"wall_time_s", e.wall_time_s},
+          {"real_time_factor", e.real_time_factor}};
+}
+
+template <typename T>
+T Field(const json& j, const char* name) {
+  if (!j.contains(name)) throw std::runtime_error(std::string("result is missing field '") + name + "'");
+  try {
+    return j.at(name).get<T>();
+  } catch (const json::exception&) {
+    throw std::runtime_error(std::string("result field '") + name + "' has the wrong type");
+  }
+}
+
+}  // namespace
+
+json ToJson(const TrialResult& r, bool with_history) {
+  json switches = json::array();
+  for (const SwitchRecord& s : r.switches)
+    switches.push_back({{"iteration", s.iteration}, {"from", s.from}, {"to", s.to}, {"kind", s.kind}});
+  json j = {{"scene", r.scene},
+            {"object", r.object},
+            {"method", r.method},
+            {"seed", r.seed},
+            {"grasps", r.grasps},
+            {"ik_computed", r.reachable_checked},
+            {"initial_target", r.initial_target},
+            {"final_target", r.final_target},
+            {"best_merit", r.best_merit},
+            {"final_merit", r.final_merit},
+            {"time_to_best_ms", r.time_to_best_ms},
+            {"time_to_finish_ms", r.time_to_finish_ms},
+            {"iterations", r.iterations},
+            {"switches", switches},
+            {"success", r.success},
+            {"collision_free", r.collision_free},
+            {"min_distance_m", r.min_distance_m},
+            {"termination", r.termination},
+            {"trajectory", TrajectoryJson(r.trajectory)},
+            {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
+            {"error", r.error}};
+  if (r.execution) j["execution"] = ExecutionJson(*r.execution);
+  if (with_history) {
+    json h = json::array();
+    for (const IterationRecord& it : r.history)
+      h.push_back({it.iteration, it.wall_ms, it.merit, it.cost, it.violation, it.target});
+    j["history"] = h;  // rows of [iteration, wall_ms, merit, cost, violation, target]
+  }
+  return j;
+}
+
+TrialResult TrialResultFromJson(const json& j) {
+  TrialResult r;
+  r.scene = Field<int>(j, "scene");
+  r.object = Field<std::string>(j, "object");
+  r.method = Field<std::string>(j, "method");
+  r.seed = Field<long>(j, "seed");
+  r.grasps = Field<int>(j, "grasps");
+  r.initial_target = Field<int>(j, "initial_target");
+  r.final_target = Field<int>(j, "final_target");
+  r.best_merit = Field<double>(j, "best_merit");
+  r.final_merit = Field<double>(j, "final_merit");
+  r.time_to_best_ms = Field<double>(j, "time_to_best_ms");
+  r.time_to_finish_ms = Field<double>(j, "time_to_finish_ms");
+  r.iterations = Field<int>(j, "iterations");
+  r.success = Field<bool>(j, "success");
+  r.collision_free = Field<bool>(j, "collision_free");
+  r.min_distance_m = Field<double>(j, "min_distance_m");
+  for (const json& s : Field<json>(j, "switches"))
+    r.switches.push_back({Field<int>(s, "iteration"), Field<int>(s, "from"), Field<int>(s, "to"), Field<std::string>(s, "kind")});
+  r.trajectory = TrajectoryFromJson(Field<json>(j, "trajectory"), "trajectory");
+  if (j.contains("initial_trajectory")) r.initial_trajectory = TrajectoryFromJson(j["initial_trajectory"], "initial_trajectory");
+  if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
+  if (j.contains("error")) r.error = j["error"].get<std::string>();
+  if (j.contains("history"))
+    for (const json& h : j["history"])
+      r.history.push_back({h[0].get<int>(), h[1].get<double>(), h[2].get<double>(), h[3].get<double>(),
+                           h[4].get<double>(), h[5].get<int>()});
+  return r;
+}
+
+std::string MeritCsv(const TrialResult& r) {
+  std::ostringstream out;
+  out.precision(9);
+  out << "iteration,wall_ms,merit,cost,violation,target\n";
+  for (const IterationRecord& it : r.history)
+    out << it.iteration << "," << it.wall_ms << "," << it.merit << "," << it.cost << "," << it.violation << ","
+        << it.target << "\n";
+  return out.str();
+}
+
+}  // namespace switchopt

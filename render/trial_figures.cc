@@ -1,0 +1,158 @@
+#include "render/trial_figures.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "render/filmstrip.h"
+#include "render/png_writer.h"
+#include "sim/kinematics.h"
+
+namespace switchopt::render {
+namespace {
+
+std::string CheckSize(int width, int height) {
+  if (width < 16 || height < 16) return "width and height must be >= 16 pixels";
+  return "";
+}
+
+// Positions every body of `d` for qpos (robot and objects) as the renderer needs them.
+void Pose(const mjModel* m, mjData* d, const std::vector<double>& qpos) {
+  std::copy(qpos.begin(), qpos.end(), d->qpos);
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);  // light and camera positions
+}
+
+std::vector<size_t> PickFrames(size_t available, int wanted) {
+  std::vector<size_t> idx;
+  if (available <= static_cast<size_t>(wanted)) {
+    for (size_t i = 0; i < available; ++i) idx.push_back(i);
+  } else if (wanted == 1) {
+    idx.push_back(available - 1);
+  } else {
+    for (int k = 0; k < wanted; ++k)
+      idx.push_back(static_cast<size_t>(std::lround(static_cast<double>(k) * (available - 1) / (wanted - 1))));
+  }
+  return idx;
+}
+
+std::string FrameLabel(const ExecutionFrame& f) {
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "t = %.1f s\n%s", f.t_s, f.phase.c_str());
+  return buf;
+}
+
+// Grasping-frame positions along a plan, with the straight joint-space segments between waypoints
+// sampled so that the strip shows the path the robot actually sweeps.
+LineStrip PlanStrip(Kinematics& kin, int site, const std::vector<JointVector>& plan, int samples, const Rgba& rgba,
+                    double width_px) {
+  LineStrip strip;
+  strip.rgba = rgba;
+  strip.width_px = width_px;
+  for (size_t k = 0; k < plan.size(); ++k) {
+    const int n = (k == 0) ? 1 : samples;
+    for (int s = 1; s <= n; ++s) {
+      const JointVector q = (k == 0) ? plan[0] : JointVector(plan[k - 1] + (plan[k] - plan[k - 1]) * (double(s) / n));
+      kin.SetConfiguration(q);
+      const Eigen::Vector3d p = kin.FramePose(site).position;
+      strip.points_m.push_back({p.x(), p.y(), p.z()});
+    }
+  }
+  return strip;
+}
+
+// Renders and writes with failures reported as one-line runtime errors naming `who`.
+template <typename Body>
+void Guarded(const char* who, Body body) {
+  try {
+    body();
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string msg = e.what();
+    for (char& c : msg)
+      if (c == '\n') c = ' ';
+    throw std::runtime_error(std::string(who) + ": " + msg);
+  }
+}
+
+}  // namespace
+
+CameraPose DefaultTrialCamera() {
+  CameraPose cam;
+  cam.lookat[0] = 0.5;
+  cam.lookat[1] = 0.0;
+  cam.lookat[2] = 0.8;
+  cam.distance_m = 2.4;
+  cam.azimuth_deg = -130.0;  // camera at +x, +y: in front of the robot, on its left, across the table
+  cam.elevation_deg = -32.0;
+  return cam;
+}
+
+std::string FilmstripOptions::Validate() const {
+  if (frames < 1) return "frames must be >= 1";
+  if (const std::string e = CheckSize(width, height); !e.empty()) return e;
+  if (gap_px < 0) return "gap_px must be >= 0";
+  if (camera.distance_m <= 0) return "camera.distance_m must be > 0";
+  return renderer.Validate();
+}
+
+std::string PlanImageOptions::Validate() const {
+  if (const std::string e = CheckSize(width, height); !e.empty()) return e;
+  if (samples_per_segment < 1) return "samples_per_segment must be >= 1";
+  if (!(line_width_px > 0)) return "line_width_px must be > 0";
+  if (!(grasp_marker_radius_m > 0)) return "grasp_marker_radius_m must be > 0";
+  if (camera.distance_m <= 0) return "camera.distance_m must be > 0";
+  return renderer.Validate();
+}
+
+void WriteFilmstrip(const World& world, const ExecutionResult& result, const std::string& path,
+                    const FilmstripOptions& options) {
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("WriteFilmstrip: " + e);
+  if (result.frames.empty()) throw std::invalid_argument("WriteFilmstrip: the execution result has no frames");
+  const mjModel* m = world.model();
+  for (const ExecutionFrame& f : result.frames)
+    if (f.qpos.size() != static_cast<size_t>(m->nq))
+      throw std::invalid_argument("WriteFilmstrip: a frame's qpos does not match the model's nq");
+  Guarded("WriteFilmstrip", [&] {
+    SceneRenderer renderer(m, options.width, options.height, options.renderer);
+    MjDataPtr d = world.NewData();
+    std::vector<Image> images;
+    for (size_t i : PickFrames(result.frames.size(), options.frames)) {
+      const ExecutionFrame& f = result.frames[i];
+      Pose(m, d.get(), f.qpos);
+      images.push_back(renderer.Render(d.get(), options.camera, {}, options.label ? FrameLabel(f) : ""));
+    }
+    WritePng(path, TileRow(images, options.gap_px));
+  });
+}
+
+void WritePlanImage(const World& world, const std::vector<JointVector>& initial_plan,
+                    const std::vector<JointVector>& final_plan,
+                    const std::vector<Eigen::Vector3d>& grasp_positions_world, const std::string& path,
+                    const PlanImageOptions& options) {
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("WritePlanImage: " + e);
+  Kinematics kin(world);
+  const int site = world.FrameSite(kGraspFrame);
+  // Paths first: overlays that do not fit into the scene are dropped from the end, so a huge grasp set
+  // loses markers, never the paths.
+  std::vector<Overlay> overlays;
+  if (!initial_plan.empty())
+    overlays.push_back(PlanStrip(kin, site, initial_plan, options.samples_per_segment, kInitialPlanRgba,
+                                 options.line_width_px));
+  if (!final_plan.empty())
+    overlays.push_back(
+        PlanStrip(kin, site, final_plan, options.samples_per_segment, kFinalPlanRgba, options.line_width_px));
+  for (const Eigen::Vector3d& g : grasp_positions_world)
+    overlays.push_back(SphereMarker{{g.x(), g.y(), g.z()}, options.grasp_marker_radius_m, kGraspRgba});
+  Guarded("WritePlanImage", [&] {
+    const mjModel* m = world.model();
+    SceneRenderer renderer(m, options.width, options.height, options.renderer);
+    MjDataPtr d = world.NewData();
+    Pose(m, d.get(), world.start_qpos());
+    WritePng(path, renderer.Render(d.get(), options.camera, overlays, options.label));
+  });
+}
+
+}  // namespace switchopt::render

@@ -1,0 +1,68 @@
+// The figures of one trial, in the style of the paper's Fig. 3:
+//  - WriteFilmstrip (Fig. 3b-c): N snapshots of an execution tiled left to right, each labelled with its
+//    simulated time and phase;
+//  - WritePlanImage (Fig. 3a): the scene at the start configuration with the grasping-frame path of the
+//    initial plan (pink) and the final plan (green) and the grasp candidates (small orange spheres).
+// Everything is in the world frame (== base_footprint), metres. Output files are PNG (render/png_writer.h;
+// same inputs give the same bytes).
+//
+// Errors: invalid options or inputs -> std::invalid_argument; rendering failures (no OSMesa, GL context
+// failure, unwritable file) -> std::runtime_error with a one-line message starting with the function's
+// name. Callers are expected to keep the planning / execution result when a figure fails.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/scene_renderer.h"
+#include "sim/executor.h"
+#include "sim/world.h"
+
+namespace switchopt::render {
+
+// Looks at the table front (0.55, 0, 0.8) from the robot's front-left, above the table: the robot, the
+// table top and the right arm's workspace are all in view.
+CameraPose DefaultTrialCamera();
+
+struct FilmstripOptions {
+  int frames = 6;                         // snapshots, evenly spaced over ExecutionResult::frames, >= 1
+  int width = 480;                        // of each snapshot, pixels, >= 16
+  int height = 360;                       // of each snapshot, pixels, >= 16
+  int gap_px = 4;                         // white gap between snapshots, >= 0
+  CameraPose camera = DefaultTrialCamera();
+  bool label = true;                      // "t = 3.2 s\napproach" in each snapshot's top-left corner
+  SceneRendererOptions renderer;          // shadows, reflections, font size
+  std::string Validate() const;           // "" if valid, else a one-line reason
+};
+
+struct PlanImageOptions {
+  int width = 960;                        // pixels, >= 16
+  int height = 720;                       // pixels, >= 16
+  CameraPose camera = DefaultTrialCamera();
+  int samples_per_segment = 8;            // joint-space interpolation between waypoints for the path, >= 1
+  double line_width_px = 3.0;             // > 0
+  double grasp_marker_radius_m = 0.008;   // > 0
+  std::string label;                      // optional text in the top-left corner
+  SceneRendererOptions renderer;
+  std::string Validate() const;
+};
+
+// Colours of Fig. 3 (RGBA in [0, 1]).
+inline constexpr Rgba kInitialPlanRgba = {1.0f, 0.35f, 0.7f, 1.0f};  // pink
+inline constexpr Rgba kFinalPlanRgba = {0.1f, 0.8f, 0.2f, 1.0f};     // green
+inline constexpr Rgba kGraspRgba = {1.0f, 0.55f, 0.0f, 1.0f};        // orange
+
+// Snapshot k of n is ExecutionResult::frames[round(k (F - 1) / (n - 1))] (all F frames if F < n).
+// Throws std::invalid_argument if the result has no frames or a frame's qpos does not fit the model.
+void WriteFilmstrip(const World& world, const ExecutionResult& result, const std::string& path,
+                    const FilmstripOptions& options = {});
+
+// Either plan may be empty (not drawn). grasp_positions_world: grasping-frame positions of the grasp set.
+void WritePlanImage(const World& world, const std::vector<JointVector>& initial_plan,
+                    const std::vector<JointVector>& final_plan,
+                    const std::vector<Eigen::Vector3d>& grasp_positions_world, const std::string& path,
+                    const PlanImageOptions& options = {});
+
+}  // namespace switchopt::render

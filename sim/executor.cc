@@ -1,0 +1,302 @@
+#include "sim/executor.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <stdexcept>
+
+#include "sim/kinematics.h"
+#include "sim/physics_session.h"
+#include "sim/trajectory_timing.h"
+
+namespace switchopt {
+namespace {
+
+constexpr const char* kFingerLinks[2] = {"gripper_right_right_finger_link", "gripper_right_left_finger_link"};
+constexpr double kMaxFingerOpeningM = 0.09;  // both fingers at their 0.045 stop
+// Cartesian tracking error needs two FK evaluations; every 5 steps (10 ms at the default timestep)
+// resolves the error's time course well and keeps the cost off the physics loop.
+constexpr int kCartesianErrorEverySteps = 5;
+constexpr int kLiftIkIterations = 5;  // DLS iterations per lift waypoint (each a 1 cm move by default)
+
+std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
+
+// Reference of the planning group at time t since the phase started.
+using Reference = std::function<void(double t_s, JointVector* q, JointVector* qd)>;
+
+// One damped-least-squares step of torso + arm toward the pose (p, R) of `site`, within joint limits.
+// Joints the step would push past a limit are locked and the step re-solved without them: otherwise a
+// joint at its stop (typically the torso at 0.35) keeps taking its share of the motion and the clamp
+// throws it away, so the frame never quite arrives.
+JointVector DlsStep(Kinematics& kin, int site, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                    const JointVector& q, const World& world) {
+  kin.SetConfiguration(q);
+  const Pose T = kin.FramePose(site);
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = p - T.position;
+  const Eigen::AngleAxisd rot(R * T.rotation.toRotationMatrix().transpose());
+  e.tail<3>() = rot.angle() * rot.axis();
+  Eigen::Matrix<double, 6, kArmDof> J = kin.Jacobian(site).leftCols<kArmDof>();
+  const JointVector lo = world.lower_limits(), hi = world.upper_limits();
+  JointVector out = q;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, kArmDof, 1> dq = J.transpose() * JJt.ldlt().solve(e);
+    out.head<kArmDof>() = q.head<kArmDof>() + dq;
+    bool locked = false;
+    for (int i = 0; i < kArmDof; ++i)
+      if (out[i] < lo[i] || out[i] > hi[i]) {
+        J.col(i).setZero();
+        locked = true;
+      }
+    if (!locked) break;
+  }
+  return out.cwiseMax(lo).cwiseMin(hi);
+}
+
+// Waypoints that move the grasping frame lift_m straight up at constant orientation, starting at q0.
+std::vector<JointVector> LiftWaypoints(const World& world, const JointVector& q0, double lift_m, int steps) {
+  Kinematics kin(world);
+  const int site = world.FrameSite(kGraspFrame);
+  kin.SetConfiguration(q0);
+  const Pose T0 = kin.FramePose(site);
+  const Eigen::Matrix3d R0 = T0.rotation.toRotationMatrix();
+  std::vector<JointVector> path = {q0};
+  JointVector q = q0;
+  for (int k = 1; k <= steps; ++k) {
+    const Eigen::Vector3d p = T0.position + Eigen::Vector3d(0, 0, lift_m * k / steps);
+    for (int it = 0; it < kLiftIkIterations; ++it) q = DlsStep(kin, site, p, R0, q, world);
+    q.tail<kDof - kArmDof>() = q0.tail<kDof - kArmDof>();  // fingers keep squeezing
+    path.push_back(q);
+  }
+  return path;
+}
+
+// The bookkeeping of one execution: steps the session through phases and judges what happens.
+class GraspRun {
+ public:
+  GraspRun(const World& world, const std::string& target, const ExecutionOptions& options)
+      : world_(world),
+        options_(options),
+        session_(world, options.timestep_s, options.gravity_compensation),
+        kin_(world),
+        site_(world.FrameSite(kGraspFrame)),
+        target_body_(world.ObjectBody(target)) {
+    session_.SetFingerForceLimit(options.close_force_n, options.close_overtravel_m);
+    for (int f = 0; f < 2; ++f) finger_body_[f] = mj_name2id(world.model(), mjOBJ_BODY, kFingerLinks[f]);
+    target_qpos_z_ = world.model()->jnt_qposadr[world.model()->body_jntadr[target_body_]] + 2;
+    start_z_ = session_.data()->qpos[target_qpos_z_];
+  }
+
+  TimingLimits Limits() const {
+    TimingLimits l;
+    l.max_velocity = world_.velocity_limits() * options_.velocity_scale;
+    l.max_acceleration = options_.max_acceleration;
+    l.min_segment_duration_s = options_.min_segment_duration_s;
+    return l;
+  }
+
+  // Tracks `ref` for duration_s; returns the reference at the end of the phase.
+  JointVector RunPhase(const char* phase, double duration_s, const Reference& ref) {
+    const int steps = static_cast<int>(std::ceil(duration_s / options_.timestep_s - 1e-9));
+    JointVector q, qd;
+    for (int s = 0; s < steps; ++s) {
+      ref(s * options_.timestep_s, &q, &qd);
+      Observe(phase, q, s);
+      session_.SetPlannedReference(q, qd);
+      session_.Step();
+      CheckContacts(phase);
+    }
+    ref(duration_s, &q, &qd);
+    return q;
+  }
+
+  int FingerTargetContacts(bool* both) const {
+    const mjModel* m = session_.model();
+    const mjData* d = session_.data();
+    int count = 0;
+    bool touched[2] = {false, false};
+    for (int c = 0; c < d->ncon; ++c) {
+      const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+      for (int f = 0; f < 2; ++f)
+        if ((b1 == finger_body_[f] && b2 == target_body_) || (b2 == finger_body_[f] && b1 == target_body_)) {
+          ++count;
+          touched[f] = true;
+        }
+    }
+    if (both) *both = touched[0] && touched[1];
+    return count;
+  }
+
+  void Finish(ExecutionResult* r) {
+    RecordFrame("hold");
+    r->object_height_gain_m = session_.data()->qpos[target_qpos_z_] - start_z_;
+    FingerTargetContacts(&r->object_between_fingers);
+    r->sim_time_s = session_.time_s();
+    r->frames = std::move(frames_);
+    r->collisions = std::move(collisions_);
+    r->collision = collision_;
+    r->max_joint_tracking_error = max_joint_error_;
+    r->max_cartesian_tracking_error_m = max_cartesian_error_;
+  }
+
+ private:
+  void Observe(const char* phase, const JointVector& q_ref, int step) {
+    const JointVector q = session_.PlannedPositions();
+    max_joint_error_ = std::max(max_joint_error_, (q - q_ref).head<kArmDof>().cwiseAbs().maxCoeff());
+    if (step % kCartesianErrorEverySteps == 0) {
+      kin_.SetConfiguration(q_ref);
+      const Eigen::Vector3d p_ref = kin_.FramePose(site_).position;
+      kin_.SetConfiguration(q);
+      max_cartesian_error_ = std::max(max_cartesian_error_, (kin_.FramePose(site_).position - p_ref).norm());
+    }
+    if (options_.record_fps > 0 && session_.time_s() >= next_frame_s_ - 1e-9) {
+      RecordFrame(phase);
+      next_frame_s_ += 1.0 / options_.record_fps;
+    }
+  }
+
+  void RecordFrame(const char* phase) {
+    const mjData* d = session_.data();
+    frames_.push_back({d->time, std::vector<double>(d->qpos, d->qpos + session_.model()->nq), phase});
+  }
+
+  // Robot contacts with anything but the target, and robot self contacts, are collisions.
+  void CheckContacts(const char* phase) {
+    const mjModel* m = session_.model();
+    const mjData* d = session_.data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const bool r1 = world_.IsRobotGeom(con.geom1), r2 = world_.IsRobotGeom(con.geom2);
+      if ((!r1 && !r2) || con.dist >= 0) continue;
+      const int other = r1 ? con.geom2 : con.geom1;
+      if (!(r1 && r2) && m->geom_bodyid[other] == target_body_) continue;
+      collision_ = true;
+      const auto key = std::make_pair(std::min(con.geom1, con.geom2), std::max(con.geom1, con.geom2));
+      if (static_cast<int>(collisions_.size()) >= options_.max_reported_collisions || !seen_.insert(key).second)
+        continue;
+      char when[64];
+      std::snprintf(when, sizeof(when), " at t=%.2fs (%s)", d->time, phase);
+      collisions_.push_back(std::string(mj_id2name(m, mjOBJ_GEOM, con.geom1)) + "|" +
+                            mj_id2name(m, mjOBJ_GEOM, con.geom2) + when);
+    }
+  }
+
+  const World& world_;
+  const ExecutionOptions& options_;
+  PhysicsSession session_;
+  Kinematics kin_;  // FK for the Cartesian tracking error
+  const int site_;
+  const int target_body_;
+  int finger_body_[2] = {-1, -1};
+  int target_qpos_z_ = 0;
+  double start_z_ = 0.0;
+  double next_frame_s_ = 0.0;
+  bool collision_ = false;
+  std::set<std::pair<int, int>> seen_;
+  std::vector<std::string> collisions_;
+  std::vector<ExecutionFrame> frames_;
+  double max_joint_error_ = 0.0;
+  double max_cartesian_error_ = 0.0;
+};
+
+Reference PathReference(const TimedPath& path) {
+  return [&path](double t, JointVector* q, JointVector* qd) { path.Sample(t, q, qd); };
+}
+
+// Finger references ramp linearly from their current value to `closed` over ramp_s, then stay. The
+// velocity feed-forward is left at zero: it would add squeeze force outside the actuators' forcerange.
+Reference CloseReference(const JointVector& q_open, double closed, double ramp_s) {
+  return [q_open, closed, ramp_s](double t, JointVector* q, JointVector* qd) {
+    const double u = std::min(1.0, t / ramp_s);
+    *q = q_open;
+    for (int i = kFingerIndex0; i < kDof; ++i) (*q)[i] = q_open[i] + u * (closed - q_open[i]);
+    qd->setZero();
+  };
+}
+
+Reference HoldReference(const JointVector& q_hold) {
+  return [q_hold](double, JointVector* q, JointVector* qd) {
+    *q = q_hold;
+    qd->setZero();
+  };
+}
+
+void Judge(const ExecutionOptions& options, ExecutionResult* r) {
+  char buf[160];
+  if (r->collision) {
+    r->failure_reason = "collision: " + (r->collisions.empty() ? std::string("robot contact") : r->collisions[0]);
+  } else if (r->object_height_gain_m < options.min_height_gain_m) {
+    std::snprintf(buf, sizeof(buf), "not lifted: height gain %.3f m < %.3f m", r->object_height_gain_m,
+                  options.min_height_gain_m);
+    r->failure_reason = buf;
+  } else if (!r->object_between_fingers) {
+    r->failure_reason = "object not held between both fingers after the hold";
+  }
+  r->success = r->failure_reason.empty();
+}
+
+}  // namespace
+
+std::string ExecutionOptions::Validate() const {
+  for (const std::string& e :
+       {Check(velocity_scale > 0 && velocity_scale <= 1, "velocity_scale must be in (0, 1]"),
+        Check(max_acceleration > 0, "max_acceleration must be > 0"),
+        Check(min_segment_duration_s >= 0, "min_segment_duration_s must be >= 0"),
+        Check(close_force_n > 0 && close_force_n <= 16, "close_force_n must be in (0, 16] N"),
+        Check(close_overtravel_m >= 0, "close_overtravel_m must be >= 0"),
+        Check(close_duration_s > 0, "close_duration_s must be > 0"),
+        Check(close_settle_s >= 0, "close_settle_s must be >= 0"),
+        Check(lift_height_m > 0, "lift_height_m must be > 0"),
+        Check(lift_ik_steps >= 1, "lift_ik_steps must be >= 1"),
+        Check(hold_duration_s >= 0, "hold_duration_s must be >= 0"),
+        Check(timestep_s > 0 && timestep_s <= 0.01, "timestep_s must be in (0, 0.01]"),
+        Check(record_fps >= 0, "record_fps must be >= 0"),
+        Check(min_height_gain_m >= 0, "min_height_gain_m must be >= 0"),
+        Check(max_reported_collisions >= 0, "max_reported_collisions must be >= 0")})
+    if (!e.empty()) return "ExecutionOptions: " + e;
+  return "";
+}
+
+ExecutionResult ExecuteGrasp(const World& world, const std::vector<JointVector>& waypoints,
+                             const std::string& target_object, double grasp_opening_m,
+                             const ExecutionOptions& options) {
+  if (const std::string err = options.Validate(); !err.empty()) throw std::invalid_argument(err);
+  if (waypoints.empty()) throw std::invalid_argument("ExecuteGrasp: empty plan");
+  if (!(grasp_opening_m >= 0 && grasp_opening_m <= kMaxFingerOpeningM))
+    throw std::invalid_argument("ExecuteGrasp: grasp_opening_m must be in [0, 0.09] m");
+  const auto wall_start = std::chrono::steady_clock::now();
+  GraspRun run(world, target_object, options);
+  const TimingLimits limits = run.Limits();
+
+  std::vector<JointVector> approach = {StartConfiguration()};
+  approach.insert(approach.end(), waypoints.begin(), waypoints.end());
+  const TimedPath approach_path(approach, limits);
+  JointVector q = run.RunPhase("approach", approach_path.duration_s(), PathReference(approach_path));
+
+  JointVector q_open = q;
+  q_open.tail<kDof - kArmDof>().setConstant(grasp_opening_m / 2);
+  const TimedPath open_path({q, q_open}, limits);
+  q = run.RunPhase("open", open_path.duration_s(), PathReference(open_path));
+
+  q = run.RunPhase("close", options.close_duration_s + options.close_settle_s,
+                   CloseReference(q, -options.close_overtravel_m, options.close_duration_s));
+  ExecutionResult result;
+  result.finger_object_contacts_after_close = run.FingerTargetContacts(nullptr);
+
+  const TimedPath lift_path(LiftWaypoints(world, q, options.lift_height_m, options.lift_ik_steps), limits);
+  q = run.RunPhase("lift", lift_path.duration_s(), PathReference(lift_path));
+  run.RunPhase("hold", options.hold_duration_s, HoldReference(q));
+
+  run.Finish(&result);
+  Judge(options, &result);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.real_time_factor = result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
+  return result;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,86 @@
+// Executes a planned grasp in MuJoCo physics and judges it: approach along the planned waypoints, close
+// the gripper with a force limit, lift the grasping frame, hold, then check that the object came along.
+//
+// Phases (ExecutionFrame::phase):
+//   "approach": the plan, time-parameterized within the URDF velocity limits (sim/trajectory_timing.h),
+//               tracked by the position servos (sim/physics_session.h). Fingers follow the plan's finger
+//               joints (the plan opens them after its standoff waypoint).
+//   "open":     fingers driven to grasp_opening_m / 2 each (a no-op when the plan already ends there).
+//   "close":    finger references ramp to options.close_overtravel_m below the closed stop over
+//               close_duration_s, then settle for close_settle_s. The finger actuators' forcerange is
+//               +-close_force_n, so each finger squeezes with at most close_force_n.
+//   "lift":     the grasping frame moves lift_height_m straight up (world z) at a fixed orientation:
+//               differential IK (damped least squares on torso + arm, Jacobian from Kinematics) from the
+//               final planned configuration, time-parameterized like the approach.
+//   "hold":     every reference fixed for hold_duration_s.
+//
+// Judgement:
+//   collision: any contact (dist < 0, margins are 0 in physics) between a robot geom and a geom that is
+//              not the target object (table, floor, other objects), or between two robot geoms (self
+//              contacts exist only for the model's explicit <pair> elements), in ANY phase.
+//   success:   no collision, object height gain >= min_height_gain_m, and both fingers touch the object
+//              at the end of the hold (object_between_fingers).
+// Frames: world (== base_footprint), metres, radians, seconds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace switchopt {
+
+struct ExecutionOptions {
+  double velocity_scale = 0.5;          // fraction of the URDF velocity limits used, (0, 1]
+  double max_acceleration = 2.0;        // per joint, rad/s^2 (m/s^2 for torso and fingers), > 0
+  double min_segment_duration_s = 0.02; // floor for each waypoint-to-waypoint segment, >= 0
+  double close_force_n = 10.0;          // squeeze force limit per finger (N), (0, 16]: URDF effort is 16 N
+  double close_overtravel_m = 0.02;     // finger reference below the closed stop while closing (m), >= 0
+  double close_duration_s = 0.8;        // finger reference ramp from open to closed (s), > 0
+  double close_settle_s = 0.4;          // wait after the ramp before lifting (s), >= 0
+  double lift_height_m = 0.10;          // grasping-frame lift (m), > 0
+  int lift_ik_steps = 10;               // lift waypoints (each solved by DLS from the previous), >= 1
+  double hold_duration_s = 2.0;         // hold after the lift (s), >= 0
+  double timestep_s = 0.002;            // physics timestep (s), (0, 0.01]
+  bool gravity_compensation = true;     // ideal gravity compensation of the robot (physics_session.h)
+  double record_fps = 10.0;             // ExecutionFrame snapshots per simulated second; 0 = none
+  double min_height_gain_m = 0.05;      // success threshold on the object's height gain (m), >= 0
+  int max_reported_collisions = 5;      // distinct colliding geom pairs listed in the result, >= 0
+
+  std::string Validate() const;  // "" if valid, else a one-line reason
+};
+
+// One snapshot for rendering: the full qpos of the model (robot AND objects).
+struct ExecutionFrame {
+  double t_s = 0.0;
+  std::vector<double> qpos;  // mjModel::nq values
+  std::string phase;         // "approach", "open", "close", "lift" or "hold"
+};
+
+struct ExecutionResult {
+  bool success = false;
+  std::string failure_reason;           // "" on success, else one line ("collision: ...", "not lifted: ...")
+  bool collision = false;
+  std::vector<std::string> collisions;  // first distinct pairs: "geomA|geomB at t=1.23s (phase)"
+  double max_joint_tracking_error = 0.0;       // torso + arm, |q - q_ref| max over time, rad (m for torso)
+  double max_cartesian_tracking_error_m = 0.0; // grasping-frame position vs FK of the reference
+  int finger_object_contacts_after_close = 0;  // finger-target contact points at the end of "close"
+  double object_height_gain_m = 0.0;           // target body z at the end minus at the start
+  bool object_between_fingers = false;         // both fingers touch the target at the end of "hold"
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;               // sim_time_s / wall_time_s
+  std::vector<ExecutionFrame> frames;          // at options.record_fps, plus the final state
+};
+
+// `waypoints` are planning-group configurations (PlanningJointNames order); the robot starts at the
+// World's start configuration, so the path begins there and passes through every waypoint.
+// `target_object` is a YCB id of the scene; grasp_opening_m is the finger gap (sum of both fingers, m,
+// in [0, 0.09]) to open to before closing.
+// Throws std::invalid_argument for invalid options, an empty or non-finite plan, an unknown object or
+// a bad opening.
+ExecutionResult ExecuteGrasp(const World& world, const std::vector<JointVector>& waypoints,
+                             const std::string& target_object, double grasp_opening_m,
+                             const ExecutionOptions& options = {});
+
+}  // namespace switchopt

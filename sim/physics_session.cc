@@ -1,0 +1,96 @@
+#include "sim/physics_session.h"
+
+#include <stdexcept>
+
+#include "sim/mujoco_errors.h"
+
+namespace switchopt {
+namespace {
+
+// Physics model: the World's model without the sensing margins (see the header).
+mjModel* PhysicsCopy(const World& world, double timestep_s) {
+  mjModel* m = world.NewPhysicsModel();
+  m->opt.timestep = timestep_s;
+  return m;
+}
+
+int ActuatorOfJoint(const mjModel* m, int joint) {
+  for (int a = 0; a < m->nu; ++a)
+    if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == joint) return a;
+  throw std::runtime_error(std::string("no actuator drives joint '") + mj_id2name(m, mjOBJ_JOINT, joint) + "'");
+}
+
+}  // namespace
+
+PhysicsSession::PhysicsSession(const World& world, double timestep_s, bool gravity_compensation)
+    : world_(world), gravity_compensation_(gravity_compensation) {
+  if (!(timestep_s > 0)) throw std::invalid_argument("PhysicsSession: timestep_s must be > 0");
+  InstallMujocoHandlers();
+  model_ = PhysicsCopy(world, timestep_s);
+  data_ = mj_makeData(model_);
+  const std::vector<double>& q0 = world.start_qpos();
+  std::copy(q0.begin(), q0.end(), data_->qpos);
+  // Every actuator holds its joint where it starts.
+  for (int a = 0; a < model_->nu; ++a) {
+    const int j = model_->actuator_trnid[2 * a];
+    data_->ctrl[a] = data_->qpos[model_->jnt_qposadr[j]];
+    robot_dofs_.push_back(model_->jnt_dofadr[j]);
+  }
+  const auto& names = PlanningJointNames();
+  for (int i = 0; i < kDof; ++i)
+    planned_actuator_[i] = ActuatorOfJoint(model_, mj_name2id(model_, mjOBJ_JOINT, names[i].c_str()));
+  mj_forward(model_, data_);
+}
+
+PhysicsSession::~PhysicsSession() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void PhysicsSession::SetFingerForceLimit(double force_n, double overtravel_m) {
+  if (!(force_n > 0) || !(overtravel_m >= 0))
+    throw std::invalid_argument("SetFingerForceLimit: force_n must be > 0 and overtravel_m >= 0");
+  for (int i = kFingerIndex0; i < kDof; ++i) {
+    const int a = planned_actuator_[i];
+    model_->actuator_forcelimited[a] = 1;
+    model_->actuator_forcerange[2 * a] = -force_n;
+    model_->actuator_forcerange[2 * a + 1] = force_n;
+    model_->actuator_ctrllimited[a] = 1;
+    model_->actuator_ctrlrange[2 * a] = -overtravel_m;
+  }
+}
+
+void PhysicsSession::SetPlannedReference(const JointVector& q, const JointVector& qd) {
+  for (int i = 0; i < kDof; ++i) data_->ctrl[planned_actuator_[i]] = q[i];
+  qd_ref_ = qd;
+}
+
+void PhysicsSession::Step() {
+  mj_step1(model_, data_);  // positions, contacts, velocities, qfrc_bias of the current state
+  ApplyFeedForward();
+  mj_step2(model_, data_);  // actuation, constraint forces, integration
+}
+
+void PhysicsSession::ApplyFeedForward() {
+  // qfrc_bias = gravity + Coriolis/centrifugal of the current state: adding it back makes the robot
+  // weightless, so the servo stiffness only has to resist contacts and inertia (the PAL controllers
+  // also run with gravity compensation). Objects in the hand are not compensated: their weight reaches
+  // the robot through the contacts and the servos carry it.
+  if (gravity_compensation_)
+    for (int dof : robot_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+  else
+    for (int dof : robot_dofs_) data_->qfrc_applied[dof] = 0;
+  // Joint damping pulls every moving joint back toward rest (-b qd); b qd_ref cancels that along the
+  // reference, leaving -b (qd - qd_ref): a velocity-error damper instead of a lag of b qd_ref / kp.
+  const auto& dofs = world_.planned_dof();
+  for (int i = 0; i < kDof; ++i) data_->qfrc_applied[dofs[i]] += model_->dof_damping[dofs[i]] * qd_ref_[i];
+}
+
+JointVector PhysicsSession::PlannedPositions() const {
+  JointVector q;
+  const auto& adr = world_.planned_qpos();
+  for (int i = 0; i < kDof; ++i) q[i] = data_->qpos[adr[i]];
+  return q;
+}
+
+}  // namespace switchopt

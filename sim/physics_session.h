@@ -1,0 +1,62 @@
+// PhysicsSession: the World stepped in MuJoCo physics (gravity, contacts, friction, object masses), the
+// robot driven by its position actuators.
+//
+// The World's model is built for distance queries: every robot geom and self pair has the query
+// distance as margin AND gap. The session works on its own copy (mj_copyModel) with all of those set to
+// 0, so that only real penetrations make contact forces and every contact in mjData has dist <= 0.
+//
+// Control law per physics step (explained in the .cc):
+//   ctrl            = reference position of each actuated joint (start configuration unless set)
+//   qfrc_applied    = qfrc_bias            (ideal gravity + Coriolis compensation, robot dofs only)
+//                   + damping * qd_ref     (cancels the joint damping's drag along the reference)
+// The position servos (kp from ServoGainsFor) and the joint damping then act on the tracking error only.
+// The compensation torques bypass the actuators' forcerange (as an ideal feedforward would).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace switchopt {
+
+class PhysicsSession {
+ public:
+  // timestep_s > 0 replaces the model's timestep. Throws std::invalid_argument for timestep_s <= 0.
+  PhysicsSession(const World& world, double timestep_s, bool gravity_compensation);
+  ~PhysicsSession();
+  PhysicsSession(const PhysicsSession&) = delete;
+  PhysicsSession& operator=(const PhysicsSession&) = delete;
+
+  // Limits the squeezing force of both right-gripper fingers to force_n (N, > 0) and lets their
+  // reference go overtravel_m below the closed stop (q = 0), so that a closing command saturates at
+  // force_n whenever a finger presses on something; the joint range still stops an empty finger at 0.
+  void SetFingerForceLimit(double force_n, double overtravel_m);
+
+  // Reference of the planning group: position (ctrl) and velocity (damping feed-forward).
+  void SetPlannedReference(const JointVector& q, const JointVector& qd);
+  // One physics step (mj_step1, feed-forward torques, mj_step2).
+  void Step();
+
+  JointVector PlannedPositions() const;  // current planning-joint positions
+  double time_s() const { return data_->time; }
+  const mjModel* model() const { return model_; }
+  const mjData* data() const { return data_; }
+  const World& world() const { return world_; }
+
+ private:
+  void ApplyFeedForward();
+
+  const World& world_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  bool gravity_compensation_;
+  std::vector<int> robot_dofs_;                 // dofs of all actuated robot joints
+  std::array<int, kDof> planned_actuator_{};    // actuator of each planning joint
+  JointVector qd_ref_ = JointVector::Zero();
+};
+
+}  // namespace switchopt

@@ -1,0 +1,138 @@
+// Physics execution (sim/executor.h) on scene 10: a hand-made tilted grasp of the tomato soup can lifts
+// it, a plan through the table reports a collision, the robot holds still at the start configuration,
+// and the time parameterization respects the velocity limits.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+
+#include "sim/executor.h"
+#include "sim/kinematics.h"
+#include "sim/physics_session.h"
+#include "sim/trajectory_timing.h"
+#include "tests/grasp_fixture.h"
+
+namespace switchopt {
+namespace {
+
+using testing::CanPlan;
+using testing::kCan;
+using testing::kOpeningM;
+using testing::SolveIk;
+using testing::Via;
+
+class ExecutorTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { world_ = World::Load(10).release(); }
+  static void TearDownTestSuite() { delete world_; }
+
+  static World* world_;
+};
+World* ExecutorTest::world_ = nullptr;
+
+TEST_F(ExecutorTest, HandMadeGraspLiftsTheCan) {
+  const ExecutionResult r = ExecuteGrasp(*world_, CanPlan(*world_), kCan, kOpeningM);
+  for (const std::string& c : r.collisions) ADD_FAILURE() << "collision " << c;
+  EXPECT_TRUE(r.success) << r.failure_reason;
+  EXPECT_FALSE(r.collision);
+  EXPECT_GE(r.object_height_gain_m, 0.05);
+  // The hand rises 0.10 m; the can follows it closely (no slip), and is not thrown.
+  EXPECT_GE(r.object_height_gain_m, 0.085);
+  EXPECT_LE(r.object_height_gain_m, 0.105);
+  EXPECT_TRUE(r.object_between_fingers);
+  EXPECT_GE(r.finger_object_contacts_after_close, 2);
+  EXPECT_LT(r.max_joint_tracking_error, 0.05);
+  EXPECT_LT(r.max_cartesian_tracking_error_m, 0.02);
+  // Frames at 10 fps over the whole execution, each with the full qpos.
+  ASSERT_GT(r.frames.size(), 10u);
+  EXPECT_EQ(r.frames.front().phase, "approach");
+  EXPECT_EQ(r.frames.back().phase, "hold");
+  EXPECT_EQ(r.frames.back().qpos.size(), static_cast<size_t>(world_->model()->nq));
+  EXPECT_NEAR(r.frames.back().t_s, r.sim_time_s, 1e-9);
+  EXPECT_GT(r.real_time_factor, 0.0);
+  std::printf("grasp: sim %.2f s, wall %.2f s, RTF %.1f, gain %.3f m, joint err %.4f, cart err %.4f m, %d contacts\n",
+              r.sim_time_s, r.wall_time_s, r.real_time_factor, r.object_height_gain_m, r.max_joint_tracking_error,
+              r.max_cartesian_tracking_error_m, r.finger_object_contacts_after_close);
+}
+
+TEST_F(ExecutorTest, PlanThroughTheTableReportsCollision) {
+  // From the raised pose straight down through the table top (surface z = 0.75) near its front edge.
+  const Eigen::Matrix3d down = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const JointVector above = SolveIk(*world_, {0.45, -0.38, 0.95}, down, Via());
+  const JointVector inside = SolveIk(*world_, {0.45, -0.38, 0.62}, down, above);
+  ExecutionOptions options;
+  options.hold_duration_s = 0.2;
+  const ExecutionResult r = ExecuteGrasp(*world_, {Via(), above, inside}, kCan, 0.0, options);
+  EXPECT_TRUE(r.collision);
+  EXPECT_FALSE(r.success);
+  ASSERT_FALSE(r.collisions.empty());
+  EXPECT_NE(r.collisions[0].find("table/top"), std::string::npos) << r.collisions[0];
+  EXPECT_NE(r.collisions[0].find("(approach)"), std::string::npos) << r.collisions[0];
+  EXPECT_NE(r.failure_reason.find("collision"), std::string::npos) << r.failure_reason;
+}
+
+TEST_F(ExecutorTest, RobotHoldsStillAtStart) {
+  for (bool gravity_compensation : {true, false}) {
+    PhysicsSession session(*world_, 0.002, gravity_compensation);
+    const JointVector q0 = session.PlannedPositions();
+    session.SetPlannedReference(q0, JointVector::Zero());
+    double max_drift = 0;
+    while (session.time_s() < 2.0) {
+      session.Step();
+      max_drift = std::max(max_drift, (session.PlannedPositions() - q0).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(max_drift, 1e-2) << "gravity_compensation " << gravity_compensation;
+    if (gravity_compensation) {
+      EXPECT_LT(max_drift, 1e-4);  // ideal compensation: nothing left to sag
+    }
+  }
+}
+
+TEST(TrajectoryTimingTest, RespectsVelocityLimitsAndPassesThroughWaypoints) {
+  TimingLimits limits;
+  limits.max_velocity = JointVector::Constant(1.0);
+  limits.max_velocity[0] = 0.05;
+  limits.max_acceleration = 100.0;
+  JointVector a = JointVector::Zero(), b = a, c = a;
+  b[0] = 0.1;  // the slow joint decides: 1.875 * 0.1 / 0.05 = 3.75 s
+  c = b;
+  c[3] = -0.5;  // 1.875 * 0.5 / 1 = 0.9375 s
+  const TimedPath path({a, b, b, c}, limits);
+  ASSERT_EQ(path.knot_times_s().size(), 4u);
+  EXPECT_NEAR(path.knot_times_s()[1], 3.75, 1e-9);
+  EXPECT_NEAR(path.knot_times_s()[2], 3.75, 1e-9);  // repeated waypoint: no time
+  EXPECT_NEAR(path.duration_s(), 3.75 + 0.9375, 1e-9);
+  JointVector q, qd;
+  double peak = 0;
+  for (double t = 0; t <= path.duration_s(); t += 1e-3) {
+    path.Sample(t, &q, &qd);
+    for (int i = 0; i < kDof; ++i) EXPECT_LE(std::abs(qd[i]), limits.max_velocity[i] * (1 + 1e-6));
+    peak = std::max(peak, std::abs(qd[0]));
+  }
+  EXPECT_NEAR(peak, 0.05, 1e-4);  // the limit is reached, not just respected
+  path.Sample(3.75, &q, &qd);
+  EXPECT_TRUE(q.isApprox(b));
+  path.Sample(1e9, &q, &qd);
+  EXPECT_TRUE(q.isApprox(c));
+  EXPECT_TRUE(qd.isZero());
+}
+
+TEST(ExecutionOptionsTest, ValidateNamesTheBadField) {
+  EXPECT_EQ(ExecutionOptions{}.Validate(), "");
+  ExecutionOptions o;
+  o.close_force_n = 20;
+  EXPECT_NE(o.Validate().find("close_force_n"), std::string::npos);
+  o = {};
+  o.velocity_scale = 0;
+  EXPECT_NE(o.Validate().find("velocity_scale"), std::string::npos);
+}
+
+TEST_F(ExecutorTest, RejectsBadInput) {
+  EXPECT_THROW(ExecuteGrasp(*world_, {}, kCan, 0.08), std::invalid_argument);
+  EXPECT_THROW(ExecuteGrasp(*world_, {Via()}, "no_such_object", 0.08), std::invalid_argument);
+  EXPECT_THROW(ExecuteGrasp(*world_, {Via()}, kCan, 0.2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace switchopt

@@ -1,0 +1,170 @@
+// Grasp IK and the per-trial IK cache.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <tuple>
+#include <random>
+
+#include "planner/grasp_generator.h"
+#include "planner/ik_cache.h"
+#include "planner/pose_math.h"
+#include "tests/test_scene.h"
+
+namespace switchopt {
+namespace {
+
+constexpr double kPositionTol = 1e-3, kOrientationTol = 0.00872665;
+
+class IkTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // One box within easy reach of the right arm, one obstacle box, the table.
+    const std::string bodies =
+        "<body name='box' pos='0.55 -0.20 0.80'><freejoint/>"
+        "<geom name='box/box' type='box' size='0.025 0.05 0.05' mass='0.3' euler='0 0 0.3'/></body>"
+        "<body name='other' pos='0.60 0.05 0.80'><freejoint/>"
+        "<geom name='other/can' type='cylinder' size='0.03 0.05' mass='0.3'/></body>";
+    world_ = new World(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("ik", bodies));
+    GraspGeneratorOptions o;
+    o.count = 60;
+    grasps_ = new GraspSet(GenerateGrasps(*world_, "box", o));
+  }
+  static void TearDownTestSuite() {
+    delete grasps_;
+    delete world_;
+  }
+  static JointVector RandomConfiguration(std::mt19937_64& rng) {
+    JointVector q = StartConfiguration();
+    for (int i = 0; i < kArmDof; ++i)
+      q[i] = std::uniform_real_distribution<>(world_->lower_limits()[i], world_->upper_limits()[i])(rng);
+    return q;
+  }
+  static World* world_;
+  static GraspSet* grasps_;
+};
+World* IkTest::world_ = nullptr;
+GraspSet* IkTest::grasps_ = nullptr;
+
+Pose Fk(const World& world, const JointVector& q) {
+  Kinematics kin(world);
+  kin.SetConfiguration(q);
+  return kin.FramePose(world.FrameSite(kGraspFrame));
+}
+
+void ExpectWithinLimits(const World& world, const JointVector& q) {
+  for (int i = 0; i < kDof; ++i) {
+    EXPECT_GE(q[i], world.lower_limits()[i] - 1e-12) << "joint " << i;
+    EXPECT_LE(q[i], world.upper_limits()[i] + 1e-12) << "joint " << i;
+  }
+}
+
+TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
+  IkOptions o;
+  o.check_collisions = false;
+  o.seeds = 20;
+  IkSolver solver(*world_, CollisionMargins{}, "", o);
+  std::mt19937_64 rng(11);
+  int reachable = 0;
+  const int n = 100;
+  for (int k = 0; k < n; ++k) {
+    const Pose T = Fk(*world_, RandomConfiguration(rng));
+    const IkSolution s = solver.SolveGrasp(T, T, 0.04, k);
+    if (!s.reachable) continue;
+    ++reachable;
+    const PoseError e = PoseErrorOf(Fk(*world_, s.q_grasp), T);
+    EXPECT_LE(e.position_m, kPositionTol);
+    EXPECT_LE(e.orientation_rad, kOrientationTol);
+    EXPECT_LE(s.position_error_m, kPositionTol);
+    ExpectWithinLimits(*world_, s.q_grasp);
+    EXPECT_DOUBLE_EQ(s.q_grasp[kFingerIndex0], 0.02);
+  }
+  // Every target is reachable by construction; local IK from 20 seeds may still miss a rare one.
+  EXPECT_GE(reachable, 97) << "of " << n;
+}
+
+TEST_F(IkTest, UnreachableTargetsFailFast) {
+  IkSolver solver(*world_, CollisionMargins{}, "box", {});
+  Pose far = grasps_->WorldGrasp(0);
+  far.position += Eigen::Vector3d(2.0, 0, 0);
+  auto t0 = std::chrono::steady_clock::now();
+  IkSolution s = solver.SolveGrasp(far, StandoffPose(far), 0.05, 1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.05);
+  EXPECT_FALSE(s.reachable);
+  EXPECT_FALSE(s.failure.empty());
+  // Within the reach bound but behind the robot's back, pointing at it: only the seeds' effort bounds it.
+  const Pose behind = MakePose(Eigen::Vector3d(-0.45, -0.1, 0.5), Eigen::Quaterniond::Identity());
+  t0 = std::chrono::steady_clock::now();
+  s = solver.SolveGrasp(behind, StandoffPose(behind), 0.05, 2);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.05);
+  EXPECT_FALSE(s.reachable);
+}
+
+TEST_F(IkTest, GraspSolutionsMatchPosesFingersAndAreCollisionFree) {
+  const CollisionMargins margins;
+  IkCache cache(*world_, *grasps_, margins, {}, 5);
+  const CollisionQuery query(*world_, margins, "box");
+  Kinematics kin(*world_);
+  int reachable = 0;
+  for (int i = 0; i < cache.size(); ++i) {
+    const IkSolution& s = cache.Get(i);
+    if (!s.reachable) {
+      EXPECT_FALSE(s.failure.empty());
+      continue;
+    }
+    ++reachable;
+    for (const auto& [q, T, finger] : {std::tuple{s.q_grasp, grasps_->WorldGrasp(i), 0.5 * grasps_->grasps[i].opening_m},
+                                       std::tuple{s.q_standoff, grasps_->WorldStandoff(i), 0.0}}) {
+      const PoseError e = PoseErrorOf(Fk(*world_, q), T);
+      EXPECT_LE(e.position_m, kPositionTol);
+      EXPECT_LE(e.orientation_rad, kOrientationTol);
+      EXPECT_DOUBLE_EQ(q[kFingerIndex0], finger);
+      EXPECT_DOUBLE_EQ(q[kFingerIndex0 + 1], finger);
+      ExpectWithinLimits(*world_, q);
+      kin.SetConfiguration(q);
+      for (const ContactPair& p : query.Query(kin, false)) EXPECT_LE(p.violation_m(), 0.0) << "candidate " << i;
+    }
+    EXPECT_LT((s.q_grasp - s.q_standoff).head<kArmDof>().norm(), IkOptions{}.max_standoff_distance);
+  }
+  EXPECT_EQ(cache.computed(), cache.size());
+  EXPECT_GE(reachable, 5) << "a box in front of the right arm must be graspable";
+}
+
+TEST_F(IkTest, CacheResultsDoNotDependOnOrderOrThreads) {
+  const CollisionMargins margins;
+  IkCache forward(*world_, *grasps_, margins, {}, 9), backward(*world_, *grasps_, margins, {}, 9),
+      parallel(*world_, *grasps_, margins, {}, 9), other_seed(*world_, *grasps_, margins, {}, 10);
+  std::vector<int> all;
+  for (int i = 0; i < forward.size(); ++i) all.push_back(i);
+  parallel.Prefetch(all, 2);
+  EXPECT_EQ(parallel.computed(), parallel.size());
+  for (int i = forward.size() - 1; i >= 0; --i) backward.Get(i);
+  EXPECT_EQ(forward.computed(), 0);
+  for (int i : all) {
+    const IkSolution &a = forward.Get(i), &b = backward.Get(i), &c = parallel.Get(i);
+    EXPECT_EQ(a.reachable, b.reachable);
+    EXPECT_EQ(a.reachable, c.reachable);
+    EXPECT_EQ(a.q_grasp, b.q_grasp);
+    EXPECT_EQ(a.q_grasp, c.q_grasp);
+    EXPECT_EQ(a.q_standoff, c.q_standoff);
+  }
+  EXPECT_EQ(forward.computed(), forward.size());
+  EXPECT_THROW(forward.Get(forward.size()), std::out_of_range);
+  (void)other_seed;
+}
+
+TEST(IkOptionsTest, ValidateRejectsBadValues) {
+  EXPECT_EQ(IkOptions{}.Validate(), "");
+  IkOptions o;
+  o.seeds = 0;
+  EXPECT_NE(o.Validate(), "");
+  o = {};
+  o.position_tolerance_m = -1;
+  EXPECT_NE(o.Validate(), "");
+  o = {};
+  o.orientation_weight_m_per_rad = std::nan("");
+  EXPECT_NE(o.Validate(), "");
+}
+
+}  // namespace
+}  // namespace switchopt

@@ -1,0 +1,129 @@
+// SqpSolver: converges around an obstacle to a reachable goal, keeps limits and the start, is
+// deterministic; the convexified residuals' Jacobians match finite differences.
+#include <gtest/gtest.h>
+
+#include "planner/path_check.h"
+#include "planner/pose_residual.h"
+#include "planner/sqp_solver.h"
+#include "tests/test_scene.h"
+
+namespace switchopt {
+namespace {
+
+JointVector Offer() {
+  JointVector q = StartConfiguration();
+  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
+  for (int i = 0; i < 7; ++i) q[1 + i] = offer[i];
+  return q;
+}
+
+Pose BackOff(const Pose& T, double d) {
+  Pose s = T;
+  s.position = T.position - d * (T.rotation * Eigen::Vector3d::UnitX());
+  return s;
+}
+
+class SqpSolverTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // The offer pose puts the gripper at (0.83, -0.27, 0.88); the straight joint-space seed swings out to
+    // y = -0.47 on the way, where a post stands.
+    // The table is moved out of the way: at the offer pose the forearm would rest on it.
+    const std::string bodies =
+        "<body name='post'><geom name='post/box' type='box' size='0.04 0.04 0.12' pos='0.45 -0.46 0.62'/></body>";
+    world_ = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("sqp", bodies, 3.0));
+    world_->SetQueryDistance(problem_.query_distance_m);
+    Kinematics kin(*world_);
+    kin.SetConfiguration(Offer());
+    target_.index = 0;
+    target_.T_world_grasp = kin.FramePose(world_->FrameSite(kGraspFrame));
+    target_.T_world_standoff = BackOff(target_.T_world_grasp, problem_.standoff_m);
+    target_.opening_m = 0.0;
+    // Seed: straight joint interpolation start -> goal (the standoff waypoint is wherever it falls).
+    JointVector mid = StartConfiguration() + (Offer() - StartConfiguration()) * 0.8;
+    seed_ = InterpolateSeed(problem_, StartConfiguration(), mid, Offer(), 0.0);
+  }
+  ProblemOptions problem_;
+  SqpOptions sqp_;
+  std::unique_ptr<World> world_;
+  GraspTarget target_;
+  Trajectory seed_;
+};
+
+TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
+  SqpSolver solver(*world_, problem_, sqp_, "");
+  solver.Init(target_, seed_);
+  const double initial_violation = solver.terms().violation_l2;
+  EXPECT_GT(initial_violation, 0.0) << "the seed must cross the obstacle for this test to mean anything";
+  double previous_phi = INFINITY, previous_penalty = 0;
+  const SolveSummary summary = solver.SolveUntilStagnation([&](const StepResult& r) {
+    if (r.penalty != previous_penalty) previous_phi = INFINITY;  // the SQP merit changes with the penalty
+    EXPECT_LE(r.penalized_merit, previous_phi + 1e-12) << "step " << r.step;
+    previous_phi = r.penalized_merit;
+    previous_penalty = r.penalty;
+  });
+  const Snapshot& best = solver.best();
+  EXPECT_LE(best.terms.merit(), 0.03) << summary.termination << " after " << summary.steps << " steps";
+  // The 1 cm margins hold to the solver's constraint tolerance; the path itself never touches the post.
+  EXPECT_LE(best.terms.max_violation_m, sqp_.constraint_tolerance_m);
+  EXPECT_TRUE(CheckPath(solver.evaluator(), best.x).collision_free);
+  // q_0 is exactly the start; no waypoint leaves the joint limits.
+  EXPECT_EQ(best.x.front(), StartConfiguration());
+  for (const JointVector& q : best.x) {
+    EXPECT_TRUE((q.array() >= world_->lower_limits().array()).all());
+    EXPECT_TRUE((q.array() <= world_->upper_limits().array()).all());
+  }
+}
+
+TEST_F(SqpSolverTest, Deterministic) {
+  SqpSolver a(*world_, problem_, sqp_, ""), b(*world_, problem_, sqp_, "");
+  a.Init(target_, seed_);
+  b.Init(target_, seed_);
+  a.SolveUntilStagnation();
+  b.SolveUntilStagnation();
+  ASSERT_EQ(a.trajectory().size(), b.trajectory().size());
+  for (size_t i = 0; i < a.trajectory().size(); ++i) EXPECT_EQ(a.trajectory()[i], b.trajectory()[i]);
+  EXPECT_EQ(a.merit(), b.merit());
+}
+
+TEST_F(SqpSolverTest, PoseResidualJacobianMatchesFiniteDifferences) {
+  Kinematics kin(*world_);
+  const int site = world_->FrameSite(kGraspFrame);
+  const JointVector q = Offer();
+  kin.SetConfiguration(q);
+  const PoseResidualJacobian J = ComputePoseResidualJacobian(kin.FramePose(site), kin.Jacobian(site));
+  for (int c = 0; c < kDof; ++c) {
+    const double h = 1e-6;
+    JointVector qp = q, qm = q;
+    qp[c] += h;
+    qm[c] -= h;
+    kin.SetConfiguration(qp);
+    const PoseResidual rp = ComputePoseResidual(kin.FramePose(site), target_.T_world_standoff);
+    kin.SetConfiguration(qm);
+    const PoseResidual rm = ComputePoseResidual(kin.FramePose(site), target_.T_world_standoff);
+    EXPECT_LT(((rp - rm) / (2 * h) - J.col(c)).norm(), 1e-6) << "column " << c;
+  }
+}
+
+TEST_F(SqpSolverTest, MeritIsCostPlusViolationNorm) {
+  TrajectoryEvaluator ev(*world_, problem_, "");
+  const MeritTerms t = ev.Evaluate(seed_, target_);
+  EXPECT_DOUBLE_EQ(t.merit(), t.cost.total() + t.violation_l2);
+  EXPECT_GE(t.violation_l1, t.violation_l2);
+  // The goal cost of a trajectory ending exactly at the goal is zero.
+  EXPECT_NEAR(t.cost.goal, 0.0, 1e-12);
+}
+
+TEST(SqpOptions, ValidateRejectsNonsense) {
+  SqpOptions o;
+  EXPECT_EQ(o.Validate(), "");
+  o.trust_shrink_ratio = 1.5;
+  EXPECT_NE(o.Validate(), "");
+  ProblemOptions p;
+  EXPECT_EQ(p.Validate(), "");
+  p.num_waypoints = 2;
+  EXPECT_NE(p.Validate(), "");
+}
+
+}  // namespace
+}  // namespace switchopt

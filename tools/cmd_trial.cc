@@ -1,0 +1,54 @@
+// `switchopt trial`: one trial; writes DIR/result.json and DIR/merit.csv and prints a one-line summary.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "planner/trial.h"
+#include "planner/trial_result_json.h"
+#include "tools/commands.h"
+#include "tools/trial_flags.h"
+
+namespace switchopt {
+namespace {
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+}  // namespace
+
+int RunTrialCommand(Flags& flags) {
+  TrialOptions o;
+  o.scene = static_cast<int>(flags.Int("scene", o.scene, 0, 1 << 30));
+  o.object = flags.String("object", o.object);
+  o.method = flags.String("method", o.method);
+  o.seed = static_cast<uint64_t>(flags.Int("seed", 0, 0, 1L << 62));
+  const std::string out_dir = flags.String("out", "results/trial");
+  const bool no_execute = flags.Bool("no-execute");
+  const bool render = flags.Bool("render");
+  ReadTrialTuningFlags(flags, &o);
+  flags.Finish();
+  (void)no_execute;
+  (void)render;
+
+  auto world = World::Load(o.scene);
+  world->SetQueryDistance(o.problem.query_distance_m);
+  const TrialResult r = RunTrial(*world, o);
+
+  std::filesystem::create_directories(out_dir);
+  WriteText(out_dir + "/result.json", ToJson(r, false).dump(1) + "\n");
+  WriteText(out_dir + "/merit.csv", MeritCsv(r));
+  std::printf("scene %d %s %s seed %lu: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
+              "switches %zu initial %d final %d -> %s\n",
+              r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed),
+              r.success ? "SUCCESS" : "FAILURE", r.best_merit, r.time_to_best_ms, r.time_to_finish_ms, r.iterations,
+              r.switches.size(), r.initial_target, r.final_target, out_dir.c_str());
+  return 0;
+}
+
+}  // namespace switchopt
