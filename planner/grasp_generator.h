@@ -4,18 +4,24 @@
 // axes are enumerated (box: each face normal whose width fits; cylinder: a diameter, and the axis when the
 // cylinder is short enough; sphere / capsule: a diameter). A candidate picks a contact midpoint m on the
 // part's mid-plane across the closing axis, an approach direction perpendicular to the closing axis
-// (`rolls` of them, evenly spaced all around it) and a depth of m along the approach inside the pads.
+// (`rolls` of them, evenly spaced all around it) and a depth of m along the approach inside the pads,
+// drawn from the depths at which the palm clears the part and the gripper clears the table plane (those
+// limits are linear in the depth, so they are solved for rather than sampled and rejected: flat objects
+// would otherwise starve the pool). Object width = the closing line's chord through the part.
 // It is kept when
 //   * the line through m along the closing axis meets the object at its widest within the pads (antipodal:
-//     no other part of the object reaches further toward a finger within the pad area, 1 mm tolerance),
-//     and width + 2 x clearance <= max opening;
+//     no part of the object reaches further toward a finger within the pad area than
+//     antipodal_tolerance_m), and width + 2 x clearance <= max opening;
 //   * the open gripper (palm and finger capsules of the URDF, fingers at opening / 2) keeps
 //     target_margin_m from the object and obstacle_margin_m from the table and other objects, and no
 //     other body lies between the pads;
 //   * the closed gripper at the standoff pose (standoff_m back along the approach) keeps the same margins;
 //   * the grasp frame origin is at least min_height_above_table_m above the table surface.
 // Reachability is not considered (that is IK's job). The pool of accepted candidates is thinned to `count`
-// by farthest-point sampling on grasp position plus rotation_weight x rotation angle.
+// by farthest-point sampling (from the first accepted) on grasp position plus rotation_weight x rotation
+// angle; indices 0..n-1 follow that order, so any prefix is itself spread out.
+// Collision geometry: the URDF's gripper capsules (planner/gripper_model.h) against the scene's primitives
+// with exact distances (planner/scene_solids.h) -- not MuJoCo, whose cylinder distances are approximate.
 // Deterministic for a given (world, object, options); the seed changes the set.
 #pragma once
 

@@ -114,8 +114,11 @@ IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& 
   kin_.SetConfiguration(r.q);
   Vector6 e = WeightedError(kin_.FramePose(site_), target, w);
   double lambda = options_.initial_damping;
+  // Iterate to a tenth of the tolerances (LM converges quadratically there, so it costs an iteration or two)
+  // so that accepted poses sit well inside them; acceptance below uses the tolerances themselves.
   auto converged = [&](const Vector6& err) {
-    return err.head<3>().norm() <= options_.position_tolerance_m && err.tail<3>().norm() <= w * options_.orientation_tolerance_rad;
+    return err.head<3>().norm() <= 0.1 * options_.position_tolerance_m &&
+           err.tail<3>().norm() <= 0.1 * w * options_.orientation_tolerance_rad;
   };
   ArmJacobian J;
   bool need_jacobian = true;

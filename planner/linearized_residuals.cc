@@ -18,12 +18,6 @@ bool AffineResidual::Evaluate(double const* const* parameters, double* residuals
   return true;
 }
 
-double AffineResidual::HalfSquaredNorm(const std::vector<const double*>& parameters) const {
-  Eigen::VectorXd r = r0_;
-  for (size_t k = 0; k < blocks_.size(); ++k) r += blocks_[k] * (Eigen::Map<const JointVector>(parameters[k]) - x0_[k]);
-  return 0.5 * r.squaredNorm();
-}
-
 bool HingeResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const double h = c_ - a_ * (Eigen::Map<const JointVector>(parameters[0]) - x0_);
   residuals[0] = scale_ * std::max(0.0, h);
@@ -35,8 +29,17 @@ bool HingeResidual::Evaluate(double const* const* parameters, double* residuals,
   return true;
 }
 
-double HingeResidual::Violation(const double* x) const {
-  return std::max(0.0, c_ - a_ * (Eigen::Map<const JointVector>(x) - x0_));
+bool MidpointHingeResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  const JointVector mid = 0.5 * (Eigen::Map<const JointVector>(parameters[0]) + Eigen::Map<const JointVector>(parameters[1]));
+  const double h = c_ - a_ * (mid - x0_mid_);
+  residuals[0] = scale_ * std::max(0.0, h);
+  for (int k = 0; k < 2; ++k) {
+    if (!jacobians || !jacobians[k]) continue;
+    Eigen::Map<Eigen::Matrix<double, 1, kDof>> J(jacobians[k]);
+    if (h > 0) J = -0.5 * scale_ * a_;
+    else J.setZero();
+  }
+  return true;
 }
 
 }  // namespace switchopt

@@ -18,8 +18,6 @@ class AffineResidual : public ceres::CostFunction {
   // One block per parameter (a waypoint); blocks[k] is rows x kDof, x0[k] the linearization point.
   AffineResidual(Eigen::VectorXd r0, std::vector<Matrix> blocks, std::vector<JointVector> x0);
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
-  // 0.5 |r(x)|^2, matching Ceres' cost, at the given parameter values.
-  double HalfSquaredNorm(const std::vector<const double*>& parameters) const;
 
  private:
   Eigen::VectorXd r0_;
@@ -33,12 +31,25 @@ class HingeResidual : public ceres::SizedCostFunction<1, kDof> {
   HingeResidual(double c, const Eigen::Matrix<double, 1, kDof>& a, const JointVector& x0, double scale)
       : c_(c), a_(a), x0_(x0), scale_(scale) {}
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
-  double Violation(const double* x) const;  // max(0, h(x))
 
  private:
   double c_;
   Eigen::Matrix<double, 1, kDof> a_;
   JointVector x0_;
+  double scale_;
+};
+
+// The same hinge at the midpoint of segment (i, i+1): h = c - a ((x_i + x_{i+1}) / 2 - x0_mid).
+class MidpointHingeResidual : public ceres::SizedCostFunction<1, kDof, kDof> {
+ public:
+  MidpointHingeResidual(double c, const Eigen::Matrix<double, 1, kDof>& a, const JointVector& x0_mid, double scale)
+      : c_(c), a_(a), x0_mid_(x0_mid), scale_(scale) {}
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+
+ private:
+  double c_;
+  Eigen::Matrix<double, 1, kDof> a_;
+  JointVector x0_mid_;
   double scale_;
 };
 

@@ -12,6 +12,7 @@ std::string ProblemOptions::Validate() const {
   for (double w : {w_velocity, w_cartesian_pos, w_cartesian_rot, w_goal_pos, w_goal_rot, w_standoff_pos,
                    w_standoff_rot})
     if (!(w >= 0.0 && std::isfinite(w))) return "cost weights must be finite and >= 0";
+  if (finger_open_waypoints < 1) return "finger_open_waypoints must be >= 1";
   if (!(finger_tolerance_m > 0.0 && finger_tolerance_m < 0.045)) return "finger_tolerance_m must be in (0, 0.045)";
   if (const std::string m = margins.Validate(); !m.empty()) return m;
   const double largest = std::max({margins.environment_m, margins.self_m, margins.gripper_target_m});

@@ -28,6 +28,7 @@ struct ProblemOptions {
   double w_standoff_rot = 4.0;
 
   double finger_tolerance_m = 0.002;  // fingers stay within this of their schedule (closed, then opening)
+  int finger_open_waypoints = 2;      // waypoints after the standoff over which the fingers open
 
   CollisionMargins margins;           // required clearances (sim/collision_query.h)
   double query_distance_m = 0.05;     // pairs farther than this are not linearized

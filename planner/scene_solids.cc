@@ -230,8 +230,10 @@ double SegmentDistance(const Solid& s, const Eigen::Vector3d& a, const Eigen::Ve
 bool PrismExtent(const Solid& s, const Pose& T_world_frame, double x0, double x1, double z0, double z1,
                  double spacing_m, double* y_min, double* y_max) {
   if (s.type == SolidType::kBox) return BoxPrismExtent(s, T_world_frame, x0, x1, z0, z1, y_min, y_max);
-  const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / spacing_m)));
-  const int nz = std::max(1, static_cast<int>(std::ceil((z1 - z0) / spacing_m)));
+  // Half-space: the y bound along a line is affine in (x, z), so the rectangle's corner lines are exact.
+  const bool corners = s.type == SolidType::kHalfSpace;
+  const int nx = corners ? 1 : std::max(1, static_cast<int>(std::ceil((x1 - x0) / spacing_m)));
+  const int nz = corners ? 1 : std::max(1, static_cast<int>(std::ceil((z1 - z0) / spacing_m)));
   const Eigen::Matrix3d R = T_world_frame.rotation.toRotationMatrix();
   const Eigen::Vector3d dir = R.col(1);
   bool any = false;

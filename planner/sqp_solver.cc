@@ -29,8 +29,6 @@ struct SqpSolver::Subproblem {
   ceres::Problem problem;
   Trajectory x0, x;                       // x holds Ceres' parameter blocks
   std::vector<JointVector> lower, upper;  // joint and finger bounds per waypoint
-  std::vector<std::pair<AffineResidual*, std::vector<int>>> affine;  // residual, its waypoints
-  std::vector<std::pair<HingeResidual*, int>> hinges;
 };
 
 namespace {
@@ -117,9 +115,7 @@ std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
       x0.push_back(sub->x0[w]);
       params.push_back(sub->x[w].data());
     }
-    auto* cost = new AffineResidual(std::move(r0), std::move(blocks), std::move(x0));
-    sub->problem.AddResidualBlock(cost, nullptr, params);
-    sub->affine.push_back({cost, wps});
+    sub->problem.AddResidualBlock(new AffineResidual(std::move(r0), std::move(blocks), std::move(x0)), nullptr, params);
   };
   const double sv = std::sqrt(2.0 * o.w_velocity);
   const Eigen::Matrix<double, kPoseRows, 1> wc_diag = PoseWeights(o.w_cartesian_pos, o.w_cartesian_rot);
@@ -147,9 +143,21 @@ std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
 
   for (int i = 1; i < n; ++i) {
     for (const ContactPair& p : s[i]->contacts) {
-      auto* hinge = new HingeResidual(p.safety_margin_m - p.distance_m, p.gradient, x_[i], std::sqrt(2.0 * penalty_));
-      sub->problem.AddResidualBlock(hinge, nullptr, sub->x[i].data());
-      sub->hinges.push_back({hinge, i});
+      sub->problem.AddResidualBlock(
+          new HingeResidual(p.safety_margin_m - p.distance_m, p.gradient, x_[i], std::sqrt(2.0 * penalty_)), nullptr,
+          sub->x[i].data());
+    }
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    const JointVector mid = 0.5 * (x_[i] + x_[i + 1]);
+    for (const ContactPair& p : evaluator_.Midpoint(i, mid, /*with_gradients=*/true).contacts) {
+      const double c = p.safety_margin_m - p.distance_m, scale = std::sqrt(2.0 * penalty_);
+      if (i == 0) {  // q_0 is constant: the midpoint moves with x_1 at half speed
+        sub->problem.AddResidualBlock(new HingeResidual(c, 0.5 * p.gradient, x_[1], scale), nullptr, sub->x[1].data());
+      } else {
+        sub->problem.AddResidualBlock(new MidpointHingeResidual(c, p.gradient, mid, scale), nullptr, sub->x[i].data(),
+                                      sub->x[i + 1].data());
+      }
     }
   }
   sub->lower.resize(n);

@@ -6,9 +6,11 @@
 namespace switchopt {
 
 double FingerSchedule(const ProblemOptions& options, double opening_m, int waypoint) {
-  const int sw = options.standoff_waypoint(), last = options.num_waypoints - 1;
+  const int sw = options.standoff_waypoint();
+  const int open_at = std::min(options.num_waypoints - 1, sw + options.finger_open_waypoints);
   if (waypoint <= sw) return 0.0;
-  return 0.5 * opening_m * static_cast<double>(waypoint - sw) / static_cast<double>(last - sw);
+  if (waypoint >= open_at) return 0.5 * opening_m;
+  return 0.5 * opening_m * static_cast<double>(waypoint - sw) / static_cast<double>(open_at - sw);
 }
 
 void WaypointBounds(const ProblemOptions& options, const JointVector& lower_limits, const JointVector& upper_limits,

@@ -20,9 +20,10 @@ struct GraspTarget {
   double opening_m = 0.0;    // total finger gap at the grasp
 };
 
-// Each finger's scheduled travel (m) at waypoint i: closed up to the standoff waypoint, then opening
-// linearly to opening_m / 2 at the last waypoint (paper: "held near closed during approach, afterward they
-// interpolate toward the grasp configuration").
+// Each finger's scheduled travel (m) at waypoint i: closed up to the standoff waypoint (paper: "held near
+// closed during approach"), then interpolated to opening_m / 2 over finger_open_waypoints waypoints and
+// held open for the rest of the approach. Opening over the whole standoff-to-grasp stretch instead left
+// half-open fingers sweeping into the object (the drill's battery, scene 10).
 double FingerSchedule(const ProblemOptions& options, double opening_m, int waypoint);
 
 // Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule.

@@ -12,13 +12,22 @@ TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOption
       kin_(world),
       query_(world, options.margins, target_object),
       grasp_site_(world.FrameSite(kGraspFrame)),
-      cache_(options.num_waypoints) {
+      cache_(options.num_waypoints),
+      midpoint_cache_(options.num_waypoints - 1) {
   if (std::abs(world.query_distance_m() - options.query_distance_m) > 1e-12)
     throw std::invalid_argument("TrajectoryEvaluator: the World's query distance differs from the problem's");
 }
 
 const WaypointState& TrajectoryEvaluator::Waypoint(int i, const JointVector& q, bool with_gradients) {
-  WaypointState& s = cache_.at(i);
+  return Cached(&cache_.at(i), q, with_gradients);
+}
+
+const WaypointState& TrajectoryEvaluator::Midpoint(int i, const JointVector& q_mid, bool with_gradients) {
+  return Cached(&midpoint_cache_.at(i), q_mid, with_gradients);
+}
+
+const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const JointVector& q, bool with_gradients) {
+  WaypointState& s = *state;
   if (s.valid && s.q == q) {
     if (s.with_gradients || !with_gradients) return s;
     kin_.SetConfiguration(q);  // same pairs: only their gradients are missing
@@ -61,15 +70,17 @@ MeritTerms TrajectoryEvaluator::Evaluate(const Trajectory& x, const GraspTarget&
   t.cost = Costs(x, target);
   double sum_sq = 0;
   t.min_distance_m = options_.query_distance_m;
-  for (int i = 0; i < options_.num_waypoints; ++i) {
-    for (const ContactPair& p : Waypoint(i, x[i], false).contacts) {
+  auto add = [&](const WaypointState& s) {
+    for (const ContactPair& p : s.contacts) {
       const double v = p.violation_m();
       sum_sq += v * v;
       t.violation_l1 += v;
       t.max_violation_m = std::max(t.max_violation_m, v);
       t.min_distance_m = std::min(t.min_distance_m, p.distance_m);
     }
-  }
+  };
+  for (int i = 0; i < options_.num_waypoints; ++i) add(Waypoint(i, x[i], false));
+  for (int i = 0; i + 1 < options_.num_waypoints; ++i) add(Midpoint(i, 0.5 * (x[i] + x[i + 1]), false));
   t.violation_l2 = std::sqrt(sum_sq);
   return t;
 }

@@ -2,6 +2,10 @@
 // eqs. 1-7), with per-waypoint kinematics and collision results cached by configuration: a waypoint whose q
 // did not change since the last call is not recomputed (so a SwitchOpt candidate pays only for its tail).
 //
+// Constraints g(x): collision clearance at every waypoint (the paper's discrete constraints) and, a project
+// addition, at the midpoint of every segment, so that the optimizer cannot hop through the 4 cm table top
+// between two waypoints (it did, on scene 10, before midpoints were constrained).
+//
 // Owns a Kinematics (one mjData): one evaluator per thread.
 #pragma once
 
@@ -42,6 +46,8 @@ class TrajectoryEvaluator {
 
   // Kinematics and contacts of waypoint i at q (cached per index by exact q, and by gradient need).
   const WaypointState& Waypoint(int i, const JointVector& q, bool with_gradients);
+  // Contacts at the midpoint of segment (i, i+1), i.e. at (q_i + q_{i+1}) / 2 (cached like waypoints).
+  const WaypointState& Midpoint(int i, const JointVector& q_mid, bool with_gradients);
   MeritTerms Evaluate(const Trajectory& x, const GraspTarget& target);
   // Costs only (no collision queries), for callers that know the distances already.
   CostBreakdown Costs(const Trajectory& x, const GraspTarget& target);
@@ -57,7 +63,9 @@ class TrajectoryEvaluator {
   Kinematics kin_;
   CollisionQuery query_;
   int grasp_site_;
-  std::vector<WaypointState> cache_;
+  const WaypointState& Cached(WaypointState* s, const JointVector& q, bool with_gradients);
+
+  std::vector<WaypointState> cache_, midpoint_cache_;
 };
 
 }  // namespace switchopt

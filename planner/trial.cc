@@ -43,6 +43,7 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
   const PathCheck check = CheckPath(solver.evaluator(), best.x);
   r->collision_free = check.collision_free;
   r->min_distance_m = check.min_distance_m;
+  r->first_collision = check.first_collision;
   r->success = r->final_merit <= o.success_merit && check.collision_free;
 }
 

@@ -51,6 +51,7 @@ struct TrialResult {
   bool success = false;              // merit <= threshold and collision-free
   bool collision_free = false;       // waypoints and straight segments between them (<= 1 cm / 2 deg)
   double min_distance_m = 0;         // smallest robot-scene/self distance along the checked path
+  std::string first_collision;       // "geomA|geomB at segment i" when not collision-free
   std::string termination;
   Trajectory trajectory;             // the final (best-restored) trajectory
   Trajectory initial_trajectory;     // the first seed (for plan.png)

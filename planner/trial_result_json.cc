@@ -77,6 +77,7 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"success", r.success},
             {"collision_free", r.collision_free},
             {"min_distance_m", r.min_distance_m},
+            {"first_collision", r.first_collision},
             {"termination", r.termination},
             {"trajectory", TrajectoryJson(r.trajectory)},
             {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
@@ -112,6 +113,7 @@ TrialResult TrialResultFromJson(const json& j) {
     r.switches.push_back({Field<int>(s, "iteration"), Field<int>(s, "from"), Field<int>(s, "to"), Field<std::string>(s, "kind")});
   r.trajectory = TrajectoryFromJson(Field<json>(j, "trajectory"), "trajectory");
   if (j.contains("initial_trajectory")) r.initial_trajectory = TrajectoryFromJson(j["initial_trajectory"], "initial_trajectory");
+  if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();
   if (j.contains("history"))

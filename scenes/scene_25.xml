@@ -8,6 +8,10 @@
       <geom name="table/top" type="box" size="0.4565 0.4565 0.02" pos="0 0 0.73" rgba="0.55 0.38 0.22 1"/>
       <geom name="table/column" type="box" size="0.021 0.021 0.335" pos="0 0 0.375" rgba="0.55 0.38 0.22 1"/>
       <geom name="table/base" type="box" size="0.28 0.28 0.02" pos="0 0 0.02" rgba="0.55 0.38 0.22 1"/>
+      <!-- For planning the table is a solid block under its top, as in SceneReplica's MoveIt scene
+           (a 1 m tall box): nothing may pass under the 4 cm top, and collision normals of the
+           front face point back toward the robot. Group 3: not drawn. -->
+      <geom name="table/planning_block" type="box" size="0.4565 0.4565 0.355" pos="0 0 0.355" group="3" rgba="0.55 0.38 0.22 1"/>
     </body>
     <!-- 052_extra_large_clamp: flat, mass 0.202 kg; footprint centre (0.516, 0.051) = §4.2 point (0.516, 0.026), nudged by (+0.000, +0.025);
          yaw 37.5 deg: hints 126/129: long axis = 127.5-90 -->

@@ -69,6 +69,7 @@ TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
   const int n = 100;
   for (int k = 0; k < n; ++k) {
     const Pose T = Fk(*world_, RandomConfiguration(rng));
+    EXPECT_FALSE(solver.OutOfReach(T.position)) << "the reach bound must be conservative";
     const IkSolution s = solver.SolveGrasp(T, T, 0.04, k);
     if (!s.reachable) continue;
     ++reachable;
@@ -90,6 +91,7 @@ TEST_F(IkTest, UnreachableTargetsFailFast) {
   auto t0 = std::chrono::steady_clock::now();
   IkSolution s = solver.SolveGrasp(far, StandoffPose(far), 0.05, 1);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.05);
+  EXPECT_TRUE(solver.OutOfReach(far.position));
   EXPECT_FALSE(s.reachable);
   EXPECT_FALSE(s.failure.empty());
   // Within the reach bound but behind the robot's back, pointing at it: only the seeds' effort bounds it.

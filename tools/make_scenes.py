@@ -422,6 +422,11 @@ def table_xml():
             % (COLUMN_HALF, COLUMN_HALF, col_h / 2, BASE_THICK + col_h / 2, TABLE_RGBA),
             '      <geom name="table/base" type="box" size="%g %g %g" pos="0 0 %g" rgba="%s"/>'
             % (BASE_HALF, BASE_HALF, BASE_THICK / 2, BASE_THICK / 2, TABLE_RGBA),
+            '      <!-- For planning the table is a solid block under its top, as in SceneReplica\'s MoveIt scene',
+            '           (a 1 m tall box): nothing may pass under the 4 cm top, and collision normals of the',
+            '           front face point back toward the robot. Group 3: not drawn. -->',
+            '      <geom name="table/planning_block" type="box" size="%g %g %g" pos="0 0 %g" group="3" rgba="%s"/>'
+            % (TABLE_HALF, TABLE_HALF, (SURFACE_Z - TOP_THICK) / 2, (SURFACE_Z - TOP_THICK) / 2, TABLE_RGBA),
             '    </body>']
 
 
