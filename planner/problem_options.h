@@ -31,7 +31,9 @@ struct ProblemOptions {
   int finger_open_waypoints = 2;      // waypoints after the standoff over which the fingers open
 
   CollisionMargins margins;           // required clearances (sim/collision_query.h)
-  double query_distance_m = 0.05;     // pairs farther than this are not linearized
+  // Pairs farther than this are not linearized. 2.5 cm = the 1 cm margin + a 1.5 cm buffer (TrajOpt's
+  // buffers are 1-2.5 cm); larger values make MuJoCo 2.2.2's libccd distances (cylinders) err by up to 2 cm.
+  double query_distance_m = 0.025;
 
   int standoff_waypoint() const { return num_waypoints - standoff_from_end; }
   std::string Validate() const;       // "" if valid, else a one-line reason

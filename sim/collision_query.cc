@@ -6,7 +6,7 @@
 namespace switchopt {
 
 std::string CollisionMargins::Validate() const {
-  for (double m : {environment_m, self_m, gripper_target_m})
+  for (double m : {environment_m, self_m, gripper_environment_m, gripper_target_m})
     if (!(m >= 0.0 && m < 0.2)) return "collision safety margins must be in [0, 0.2) m";
   return "";
 }
@@ -25,9 +25,9 @@ CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margi
 
 double CollisionQuery::SafetyMargin(int geom_a, int geom_b, bool self) const {
   if (self) return margins_.self_m;
-  if (target_body_ >= 0 && is_gripper_geom_[geom_a] && world_.model()->geom_bodyid[geom_b] == target_body_)
-    return margins_.gripper_target_m;
-  return margins_.environment_m;
+  if (!is_gripper_geom_[geom_a]) return margins_.environment_m;
+  if (target_body_ >= 0 && world_.model()->geom_bodyid[geom_b] == target_body_) return margins_.gripper_target_m;
+  return margins_.gripper_environment_m;
 }
 
 std::vector<ContactPair> CollisionQuery::Query(const Kinematics& kin, bool with_gradients) const {

@@ -18,8 +18,10 @@ namespace switchopt {
 // Required clearances (m): a pair is a violation when distance < its safety margin. The query distance of
 // the World (default 0.05) must exceed the largest of these, or violations could go unseen.
 struct CollisionMargins {
-  double environment_m = 0.01;     // robot vs table, floor and non-target objects; and robot vs target
+  double environment_m = 0.01;     // arm links vs table, floor and objects (the target included)
   double self_m = 0.01;            // robot vs robot
+  double gripper_environment_m = 0.005; // right palm and fingers vs table and non-target objects: flat
+                                        // objects are grasped with the fingertips a few mm above the table
   double gripper_target_m = 0.002; // right palm and fingers vs the target object: grasping means nearly touching
   std::string Validate() const;    // "" if valid, else a one-line reason
 };

@@ -91,7 +91,7 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   IndexPlanningGroup();
   ClassifyGeoms();
   SetStartConfiguration();
-  SetQueryDistance(0.05);
+  SetQueryDistance(0.025);  // = ProblemOptions::query_distance_m; see there
 }
 
 std::unique_ptr<World> World::Load(int scene_id) {

@@ -31,6 +31,9 @@ class Flags {
   std::vector<double> DoubleList(const std::string& name);  // comma-separated; empty if absent
   std::vector<std::string> StringList(const std::string& name, const std::vector<std::string>& fallback);
   const std::vector<std::string>& positional() const { return positional_; }
+  // Every "--name [value]" as given, by name; does not mark anything used. `switchopt bench` forwards its
+  // tuning flags verbatim into the per-trial command lines it lists.
+  const std::map<std::string, std::optional<std::string>>& given() const { return values_; }
 
   // Throws UsageError naming the first flag that no getter consumed.
   void Finish() const;

@@ -20,7 +20,9 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   p.w_standoff_rot = f.Double("w-standoff-rot", p.w_standoff_rot, 0.0, 1e6);
   p.margins.environment_m = f.Double("margin-env", p.margins.environment_m, 0.0, 0.2);
   p.margins.self_m = f.Double("margin-self", p.margins.self_m, 0.0, 0.2);
+  p.margins.gripper_environment_m = f.Double("margin-gripper-env", p.margins.gripper_environment_m, 0.0, 0.2);
   p.margins.gripper_target_m = f.Double("margin-target", p.margins.gripper_target_m, 0.0, 0.2);
+  p.query_distance_m = f.Double("query-distance", p.query_distance_m, 0.001, 0.3);
   SqpOptions& s = o->sqp;
   s.initial_trust_box = f.Double("trust-box", s.initial_trust_box, 1e-6, 10.0);
   s.initial_penalty = f.Double("penalty", s.initial_penalty, 1e-6, 1e9);
@@ -48,7 +50,7 @@ const char* TrialTuningFlagsHelp() {
          "  problem: --waypoints N (30) --standoff-from-end S (6) --standoff-m D (0.10) --w-velocity (0.002)\n"
          "           --w-cartesian-pos (0.05) --w-cartesian-rot (0.005) --w-goal-pos (100) --w-goal-rot (4)\n"
          "           --w-standoff-pos (100) --w-standoff-rot (4) --margin-env (0.01) --margin-self (0.01)\n"
-         "           --margin-target (0.002)\n"
+         "           --margin-gripper-env (0.005) --margin-target (0.002) --query-distance (0.025)\n"
          "  SQP: --trust-box (0.1) --penalty (10) --max-steps (300) --stagnation-window (10) --stagnation-rel (1e-3)\n"
          "  SwitchOpt: --lambda-sw (0.05) --w-slope (12) --epsilon-explore (0.1) --n-it (200) --tau-abs (1e-3)\n"
          "           --tau-rel (8e-3) --horizon-min (6) --horizon-max (30) --rho-tail (1e-3) --rho-ik (1e-2)\n"

@@ -1,0 +1,109 @@
+#include "tools/bench_runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "planner/trial.h"
+#include "planner/trial_result_json.h"
+
+namespace switchopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+TrialResult NoGraspResult(const BenchTrial& t, const TrialOptions& o, const std::string& what) {
+  TrialResult r;
+  r.scene = t.scene;
+  r.object = t.object;
+  r.method = t.method;
+  r.seed = static_cast<long>(t.seed);
+  r.grasps = o.grasps;
+  r.error = what;
+  return r;
+}
+
+// Progress output shared by the worker threads; one line per finished trial.
+class Progress {
+ public:
+  explicit Progress(size_t total) : total_(total), start_(Clock::now()) {}
+  void Done(const BenchTrial& t, const nlohmann::json& line, double seconds) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string error = line.value("error", "");
+    std::fprintf(stderr, "[%zu/%zu] %s %s best_merit %.5g finish %.0f ms (%.1f s, elapsed %.0f s)\n", ++done_, total_,
+                 t.Key().c_str(), !error.empty() ? "NO-REACHABLE-GRASP" : line.value("success", false) ? "SUCCESS" : "FAILURE",
+                 line.value("best_merit", 0.0), line.value("time_to_finish_ms", 0.0), seconds, SecondsSince(start_));
+  }
+  void Failed(const BenchTrial& t, const char* what) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "[%zu/%zu] %s ERROR (not recorded): %s\n", ++done_, total_, t.Key().c_str(), what);
+  }
+
+ private:
+  std::mutex mutex_;
+  size_t done_ = 0;
+  const size_t total_;
+  const Clock::time_point start_;
+};
+
+}  // namespace
+
+std::map<int, std::unique_ptr<World>> LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options) {
+  std::map<int, std::unique_ptr<World>> worlds;
+  for (int scene : scenes) {
+    if (worlds.count(scene)) continue;
+    auto world = World::Load(scene);
+    world->SetQueryDistance(options.problem.query_distance_m);  // before it is shared: not thread-safe
+    worlds[scene] = std::move(world);
+  }
+  return worlds;
+}
+
+nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, const BenchTrial& trial) {
+  TrialOptions o = settings.base;
+  o.scene = trial.scene;
+  o.object = trial.object;
+  o.method = trial.method;
+  o.seed = trial.seed;
+  nlohmann::json line;
+  try {
+    line = ToJson(RunTrial(world, o), true);
+  } catch (const NoReachableGrasp& e) {
+    line = ToJson(NoGraspResult(trial, o, e.what()), true);
+  }
+  line["key"] = trial.Key();
+  line["tuning"] = settings.tuning;
+  return line;
+}
+
+int RunBenchTrials(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
+                   const BenchSettings& settings, ResultsWriter& writer) {
+  std::atomic<size_t> next{0};
+  std::atomic<int> failed{0};
+  Progress progress(trials.size());
+  auto work = [&] {
+    for (size_t i; (i = next++) < trials.size();) {
+      const BenchTrial& t = trials[i];
+      const Clock::time_point start = Clock::now();
+      try {
+        const nlohmann::json line = RunBenchTrial(*worlds.at(t.scene), settings, t);
+        writer.Append(line);
+        progress.Done(t, line, SecondsSince(start));
+      } catch (const std::exception& e) {
+        ++failed;
+        progress.Failed(t, e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < settings.jobs; ++j) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return failed;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,43 @@
+// DIR/results.jsonl: one JSON object per finished trial, one per line, append-only.
+//
+// Writers (the threads of one bench, or many `bench --one` processes of GNU parallel or a Slurm array)
+// append whole lines under a mutex and an flock, each flushed and fsync'd before the next trial is
+// counted as done, so kill -9 loses at most the line being written. A torn last line is tolerated:
+// readers skip lines that are not complete JSON objects (with a warning), and the next append first ends
+// the torn line so it cannot swallow the next good one.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <mutex>
+#include <string>
+
+namespace switchopt {
+
+std::string ResultsPath(const std::string& dir);  // dir + "/results.jsonl"
+
+class ResultsWriter {
+ public:
+  explicit ResultsWriter(const std::string& path);  // creates the file if needed; throws std::runtime_error
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+  // Appends j.dump() + "\n" durably; safe to call from several threads and processes.
+  void Append(const nlohmann::json& j);
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+// Calls visit(line_json) for every line of `path` that is a JSON object with a string "key"; warns on
+// stderr about (and skips) the others. A missing file has no lines. Returns the number of skipped lines.
+int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&)>& visit);
+
+// Whether `path` holds a complete line for `key`; if it does, *tuning gets that line's "tuning".
+// Parses only lines that mention the key, so it stays cheap on a large file (one call per `bench --one`).
+bool FindResult(const std::string& path, const std::string& key, std::string* tuning);
+
+}  // namespace switchopt
