@@ -35,6 +35,7 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
   r->best_merit = best.terms.merit();
   r->final_merit = best.terms.merit();
   r->final_target = best.target.index;
+  r->final_opening_m = best.target.opening_m;
   r->trajectory = best.x;
   r->time_to_best_ms = rec.time_to_best_ms();
   r->iterations = rec.iterations();
@@ -65,6 +66,8 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
   r.method = options.method;
   r.seed = static_cast<long>(options.seed);
   r.grasps = static_cast<int>(grasps.grasps.size());
+  r.grasp_seed = options.grasp_seed;
+  for (size_t i = 0; i < grasps.grasps.size(); ++i) r.grasp_positions_world.push_back(grasps.WorldGrasp(i).position);
   std::vector<int> order = CandidateOrder(options.scene, options.object, options.seed, r.grasps);
   PutInitialTargetFirst(ik, options, &order);
 

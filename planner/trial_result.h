@@ -2,6 +2,8 @@
 // (trial_result_json.cc); the CLI, the bench and the report all read and write it through that.
 #pragma once
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,7 +45,10 @@ struct TrialResult {
   long seed = 0;
   int grasps = 0;                    // candidates in the set (K)
   int reachable_checked = 0;         // candidates whose IK the trial computed
+  uint64_t grasp_seed = 0;           // with (scene, object, grasps) it regenerates the grasp set
   int initial_target = -1, final_target = -1;
+  double final_opening_m = 0;        // finger gap of the final target's grasp (execution opens to it)
+  std::vector<Eigen::Vector3d> grasp_positions_world;  // every candidate's grasping-frame position (plan.png)
   double best_merit = 0, final_merit = 0;
   double time_to_best_ms = 0, time_to_finish_ms = 0;
   int iterations = 0;

@@ -66,7 +66,9 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"seed", r.seed},
             {"grasps", r.grasps},
             {"ik_computed", r.reachable_checked},
+            {"grasp_seed", r.grasp_seed},
             {"initial_target", r.initial_target},
+            {"final_opening_m", r.final_opening_m},
             {"final_target", r.final_target},
             {"best_merit", r.best_merit},
             {"final_merit", r.final_merit},
@@ -82,6 +84,9 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"trajectory", TrajectoryJson(r.trajectory)},
             {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
             {"error", r.error}};
+  json positions = json::array();
+  for (const Eigen::Vector3d& p : r.grasp_positions_world) positions.push_back({p.x(), p.y(), p.z()});
+  j["grasp_positions_world"] = positions;
   if (r.execution) j["execution"] = ExecutionJson(*r.execution);
   if (with_history) {
     json h = json::array();
@@ -113,6 +118,11 @@ TrialResult TrialResultFromJson(const json& j) {
     r.switches.push_back({Field<int>(s, "iteration"), Field<int>(s, "from"), Field<int>(s, "to"), Field<std::string>(s, "kind")});
   r.trajectory = TrajectoryFromJson(Field<json>(j, "trajectory"), "trajectory");
   if (j.contains("initial_trajectory")) r.initial_trajectory = TrajectoryFromJson(j["initial_trajectory"], "initial_trajectory");
+  if (j.contains("grasp_seed")) r.grasp_seed = j["grasp_seed"].get<uint64_t>();
+  if (j.contains("final_opening_m")) r.final_opening_m = j["final_opening_m"].get<double>();
+  if (j.contains("grasp_positions_world"))
+    for (const json& p : j["grasp_positions_world"])
+      r.grasp_positions_world.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
   if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();

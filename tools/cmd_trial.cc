@@ -10,6 +10,7 @@
 #include "planner/trial_result_json.h"
 #include "tools/commands.h"
 #include "tools/trial_flags.h"
+#include "tools/trial_outputs.h"
 
 namespace switchopt {
 namespace {
@@ -31,24 +32,36 @@ int RunTrialCommand(Flags& flags) {
   const std::string out_dir = flags.String("out", "results/trial");
   const bool no_execute = flags.Bool("no-execute");
   const bool render = flags.Bool("render");
+  const FigureOptions figures = ReadFigureFlags(flags);
   ReadTrialTuningFlags(flags, &o);
   flags.Finish();
-  (void)no_execute;
-  (void)render;
+  if (render && no_execute) throw UsageError("--render shows the execution: it cannot go with --no-execute");
 
   auto world = World::Load(o.scene);
   world->SetQueryDistance(o.problem.query_distance_m);
-  const TrialResult r = RunTrial(*world, o);
+  TrialResult r = RunTrial(*world, o);
+  ExecutionResult execution;
+  if (!no_execute) execution = ExecuteTrial(*world, &r);
 
   std::filesystem::create_directories(out_dir);
   WriteText(out_dir + "/result.json", ToJson(r, false).dump(1) + "\n");
   WriteText(out_dir + "/merit.csv", MeritCsv(r));
+  int exit_code = 0;
+  if (render) {
+    try {
+      WriteTrialFigures(*world, r, execution, out_dir, figures);
+    } catch (const std::exception& e) {  // the planning result above is kept
+      std::fprintf(stderr, "switchopt trial: error: rendering failed: %s\n", e.what());
+      exit_code = 1;
+    }
+  }
   std::printf("scene %d %s %s seed %lu: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
-              "switches %zu initial %d final %d -> %s\n",
+              "switches %zu initial %d final %d execution %s -> %s\n",
               r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed),
               r.success ? "SUCCESS" : "FAILURE", r.best_merit, r.time_to_best_ms, r.time_to_finish_ms, r.iterations,
-              r.switches.size(), r.initial_target, r.final_target, out_dir.c_str());
-  return 0;
+              r.switches.size(), r.initial_target, r.final_target,
+              !r.execution ? "skipped" : (r.execution->success ? "lifted" : "failed"), out_dir.c_str());
+  return exit_code;
 }
 
 }  // namespace switchopt

@@ -10,5 +10,8 @@ int RunFk(Flags& flags);
 int RunScenes(Flags& flags);
 int RunGrasps(Flags& flags);
 int RunTrialCommand(Flags& flags);
+int RunBench(Flags& flags);
+int RunReport(Flags& flags);
+int RunRender(Flags& flags);
 
 }  // namespace switchopt

@@ -20,6 +20,9 @@ const std::map<std::string, Command>& Commands() {
       {"fk", {switchopt::RunFk, "forward kinematics of a frame: --joints T,A1..A7 [--frame NAME]"}},
       {"scenes", {switchopt::RunScenes, "list the scenes and their objects as JSON"}},
       {"grasps", {switchopt::RunGrasps, "grasp candidates as JSON: --scene S --object O [--count K] [--seed N] [--out FILE]"}},
+      {"render", {switchopt::RunRender, "re-render a saved trial: --result DIR/result.json [--width --height --frames --camera]"}},
+      {"bench", {switchopt::RunBench, "the Table I protocol: [--scenes ..] [--objects ..] [--methods ..] [--trials N] --out DIR [--list|--one KEY]"}},
+      {"report", {switchopt::RunReport, "Table I and Fig. 2 from a bench: DIR [--min-trials N] [--no-plot]"}},
       {"trial", {switchopt::RunTrialCommand, "one trial: --scene S --object O --method M [--seed N] [--out DIR]"}},
   };
   return commands;

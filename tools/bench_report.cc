@@ -1,0 +1,252 @@
+#include "tools/bench_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "planner/trial_result_json.h"
+#include "tools/results_file.h"
+
+namespace switchopt {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Table I's row order; methods it does not know sort after these, by name.
+int MethodRank(const std::string& method) {
+  static const std::vector<std::string> order = {"single", "multi", "switchopt-noexplore", "switchopt-fullseed", "switchopt"};
+  const auto it = std::find(order.begin(), order.end(), method);
+  return static_cast<int>(it - order.begin());
+}
+
+bool MethodBefore(const std::string& a, const std::string& b) {
+  return std::make_tuple(MethodRank(a), a) < std::make_tuple(MethodRank(b), b);
+}
+
+MethodRow Row(const std::string& group, const std::string& method, const std::vector<const TrialSummary*>& trials) {
+  MethodRow row;
+  row.group = group;
+  row.method = method;
+  row.trials = static_cast<int>(trials.size());
+  std::vector<double> merit, best, finish;
+  int successes = 0;
+  for (const TrialSummary* t : trials) {
+    if (t->no_grasp) {
+      ++row.no_grasp;
+      continue;
+    }
+    merit.push_back(t->best_merit);
+    best.push_back(t->time_to_best_ms);
+    finish.push_back(t->time_to_finish_ms);
+    successes += t->success;
+  }
+  row.best_merit = Describe(merit);
+  row.time_to_best_ms = Describe(best);
+  row.time_to_finish_ms = Describe(finish);
+  const int valid = row.trials - row.no_grasp;
+  row.success_rate = valid > 0 ? static_cast<double>(successes) / valid : kNaN;
+  row.success_rate_all = row.trials > 0 ? static_cast<double>(successes) / row.trials : kNaN;
+  return row;
+}
+
+// Appends one row per method of the trials that `in_group` selects.
+template <typename Pred>
+void AddGroup(const std::string& group, const std::vector<TrialSummary>& trials, Pred in_group,
+              std::vector<MethodRow>* rows) {
+  std::map<std::string, std::vector<const TrialSummary*>> by_method;
+  for (const TrialSummary& t : trials)
+    if (in_group(t)) by_method[t.method].push_back(&t);
+  std::vector<std::string> methods;
+  for (const auto& [m, unused] : by_method) methods.push_back(m);
+  std::sort(methods.begin(), methods.end(), MethodBefore);
+  for (const std::string& m : methods) rows->push_back(Row(group, m, by_method[m]));
+}
+
+std::string Fixed(double v, int decimals) {
+  if (std::isnan(v)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string MeanStd(const Stat& s, int decimals) {
+  return s.n == 0 ? "–" : Fixed(s.mean, decimals) + " ± " + Fixed(s.std, decimals);
+}
+
+std::string Percent(double v) { return std::isnan(v) ? "–" : Fixed(100 * v, 1) + "%"; }
+
+std::string MarkdownTable(const std::vector<MethodRow>& rows, const std::string& group) {
+  std::string out =
+      "| Method | Best merit ↓ | Time to best [ms] ↓ | Time to finish [ms] ↓ | Median finish [ms] | Success rate ↑ | "
+      "Trials | No reachable grasp |\n|---|---|---|---|---|---|---|---|\n";
+  for (const MethodRow& r : rows) {
+    if (r.group != group) continue;
+    out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + MeanStd(r.best_merit, 4) + " | " +
+           MeanStd(r.time_to_best_ms, 1) + " | " + MeanStd(r.time_to_finish_ms, 1) + " | " +
+           Fixed(r.time_to_finish_ms.median, 1) + " | " + Percent(r.success_rate) + " | " + std::to_string(r.trials) +
+           " | " + std::to_string(r.no_grasp) + " |\n";
+  }
+  return out + "\n";
+}
+
+std::string GroupTitle(const std::string& group) {
+  std::string title = group;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"scene:", "Scene "}, {"/object:", ", "}})
+    if (const size_t at = title.find(from); at != std::string::npos) title.replace(at, from.size(), to);
+  return title;
+}
+
+std::string Csv(double v) {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+TrialSummary SummaryFromJson(const nlohmann::json& line) {
+  const TrialResult r = TrialResultFromJson(line);
+  TrialSummary s;
+  s.key = line.at("key").get<std::string>();
+  s.scene = r.scene;
+  s.object = r.object;
+  s.method = r.method;
+  s.seed = r.seed;
+  s.no_grasp = !r.error.empty();
+  s.best_merit = r.best_merit;
+  s.time_to_best_ms = r.time_to_best_ms;
+  s.time_to_finish_ms = r.time_to_finish_ms;
+  s.success = r.success && !s.no_grasp;
+  s.initial_target = r.initial_target;
+  return s;
+}
+
+Stat Describe(std::vector<double> v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return {kNaN, kNaN, kNaN, 0};
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / s.n;
+  double sq = 0;
+  for (double x : v) sq += (x - s.mean) * (x - s.mean);
+  s.std = s.n > 1 ? std::sqrt(sq / (s.n - 1)) : 0.0;
+  std::sort(v.begin(), v.end());
+  s.median = s.n % 2 ? v[s.n / 2] : 0.5 * (v[s.n / 2 - 1] + v[s.n / 2]);
+  return s;
+}
+
+std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials) {
+  std::vector<MethodRow> rows;
+  AddGroup("all", trials, [](const TrialSummary&) { return true; }, &rows);
+  std::set<int> scenes;
+  std::set<std::pair<int, std::string>> cells;
+  for (const TrialSummary& t : trials) scenes.insert(t.scene), cells.insert({t.scene, t.object});
+  for (int scene : scenes)
+    AddGroup("scene:" + std::to_string(scene), trials, [&](const TrialSummary& t) { return t.scene == scene; }, &rows);
+  for (const auto& [scene, object] : cells)
+    AddGroup("scene:" + std::to_string(scene) + "/object:" + object, trials,
+             [&](const TrialSummary& t) { return t.scene == scene && t.object == object; }, &rows);
+  return rows;
+}
+
+std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials) {
+  std::map<std::string, std::set<int>> targets;
+  for (const TrialSummary& t : trials)
+    if (!t.no_grasp) targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed)].insert(t.initial_target);
+  std::vector<std::string> out;
+  for (const auto& [key, set] : targets)
+    if (set.size() > 1) out.push_back(key);
+  return out;
+}
+
+std::vector<std::string> ShortCells(const std::vector<TrialSummary>& trials, int min_trials) {
+  std::set<std::pair<int, std::string>> objects;
+  std::set<std::string> methods;
+  std::map<std::string, int> count;
+  for (const TrialSummary& t : trials) {
+    objects.insert({t.scene, t.object});
+    methods.insert(t.method);
+    ++count[std::to_string(t.scene) + "/" + t.object + "/" + t.method];
+  }
+  std::vector<std::string> out;
+  for (const auto& [scene, object] : objects)
+    for (const std::string& m : methods) {
+      const std::string cell = std::to_string(scene) + "/" + object + "/" + m;
+      if (count[cell] < min_trials) out.push_back(cell + ": " + std::to_string(count[cell]));
+    }
+  return out;
+}
+
+std::string MethodDisplayName(const std::string& method) {
+  static const std::map<std::string, std::string> names = {{"single", "Single-Goal TrajOpt"},
+                                                           {"multi", "Multi-Goal TrajOpt"},
+                                                           {"switchopt-noexplore", "SwitchOpt without Exploration"},
+                                                           {"switchopt-fullseed", "SwitchOpt with Full-Seed Reconstruction"},
+                                                           {"switchopt", "SwitchOpt (ours)"}};
+  const auto it = names.find(method);
+  return it == names.end() ? method : it->second;
+}
+
+ReportInput ReadReportInput(const std::string& results_path) {
+  ReportInput in;
+  std::set<std::string> seen;
+  in.skipped_lines = ForEachResult(results_path, [&](const nlohmann::json& line) {
+    if (!seen.insert(line["key"].get<std::string>()).second) {
+      ++in.duplicates;
+      return;
+    }
+    in.trials.push_back(SummaryFromJson(line));
+  });
+  return in;
+}
+
+std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>& rows) {
+  int no_grasp = 0;
+  for (const TrialSummary& t : input.trials) no_grasp += t.no_grasp;
+  std::ostringstream out;
+  out << "# SwitchOpt benchmark (layout of paper Table I)\n\n"
+      << input.trials.size() << " trials read (" << no_grasp << " with no reachable grasp, " << input.skipped_lines
+      << " torn/malformed lines skipped, " << input.duplicates << " duplicate lines ignored).\n"
+      << "Values are mean ± sample std over the trials that had a reachable grasp; trials with no reachable grasp "
+         "are counted in the last column and excluded from every statistic, the success rate included (the paper's "
+         "grasp sets always had a feasible grasp; table.csv's success_rate_all counts them as failures). Success: "
+         "best merit ≤ threshold and collision-free.\n\n";
+  const std::vector<std::string> mismatches = InitialTargetMismatches(input.trials);
+  if (!mismatches.empty())
+    out << "**Warning:** " << mismatches.size() << " (scene, object, seed) groups whose methods started from different "
+        << "initial targets, e.g. " << mismatches.front() << ".\n\n";
+  out << "## All scenes and objects\n\n" << MarkdownTable(rows, "all");
+  for (const char* level : {"scene", "object"}) {
+    out << (std::string(level) == "scene" ? "## Per scene\n\n" : "## Per object\n\n");
+    std::set<std::string> done;
+    for (const MethodRow& r : rows) {
+      const bool is_object = r.group.find("/object:") != std::string::npos;
+      if (r.group == "all" || is_object != (std::string(level) == "object") || !done.insert(r.group).second) continue;
+      out << "### " << GroupTitle(r.group) << "\n\n" << MarkdownTable(rows, r.group);
+    }
+  }
+  return out.str();
+}
+
+std::string TableCsv(const std::vector<MethodRow>& rows) {
+  std::string out =
+      "group,method,trials,no_grasp,best_merit_mean,best_merit_std,best_merit_median,time_to_best_ms_mean,"
+      "time_to_best_ms_std,time_to_best_ms_median,time_to_finish_ms_mean,time_to_finish_ms_std,"
+      "time_to_finish_ms_median,success_rate,success_rate_all\n";
+  for (const MethodRow& r : rows) {
+    out += r.group + "," + r.method + "," + std::to_string(r.trials) + "," + std::to_string(r.no_grasp);
+    for (const Stat* s : {&r.best_merit, &r.time_to_best_ms, &r.time_to_finish_ms})
+      out += "," + Csv(s->mean) + "," + Csv(s->std) + "," + Csv(s->median);
+    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all) + "\n";
+  }
+  return out;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,73 @@
+// Aggregation of benchmark results into the layout of paper Table I (§III-D metrics): per method, best
+// merit, time to best and time to finish as mean ± std, success rate; over all trials, per scene and per
+// (scene, object).
+//
+// Trials whose object had no reachable grasp (line with "error") are counted per row but excluded from
+// every statistic, the success rate included: the paper's grasp sets always had a feasible grasp, so such
+// trials are outside its protocol. success_rate_all counts them as failures instead, for reference.
+// std is the sample standard deviation (n - 1; 0 for a single trial).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace switchopt {
+
+struct TrialSummary {
+  std::string key;
+  int scene = 0;
+  std::string object, method;
+  long seed = 0;
+  bool no_grasp = false;  // the trial could not run: no candidate passed IK
+  double best_merit = 0, time_to_best_ms = 0, time_to_finish_ms = 0;
+  bool success = false;
+  int initial_target = -1;
+};
+
+// From one results.jsonl line; throws std::runtime_error naming a missing or malformed field.
+TrialSummary SummaryFromJson(const nlohmann::json& line);
+
+struct Stat {
+  double mean = 0, std = 0, median = 0;  // NaN when there are no values
+  int n = 0;
+};
+Stat Describe(std::vector<double> values);
+
+struct MethodRow {
+  std::string group;   // "all", "scene:10", "scene:10/object:035_power_drill"
+  std::string method;  // CLI name
+  int trials = 0;      // recorded trials, no-grasp ones included
+  int no_grasp = 0;
+  Stat best_merit, time_to_best_ms, time_to_finish_ms;  // over trials - no_grasp trials
+  double success_rate = 0;      // successes / (trials - no_grasp); NaN when that is 0
+  double success_rate_all = 0;  // successes / trials
+};
+
+// Rows for "all", then each scene, then each (scene, object); within a group, methods in Table I order.
+std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials);
+
+// (scene, object, seed) groups whose methods did not all start from the same initial target (the
+// protocol requires they do); each as "scene/object/seed".
+std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials);
+
+// Cells (scene, object, method) of the observed scenes x objects x methods with fewer than `min_trials`
+// recorded trials, each as "scene/object/method: n".
+std::vector<std::string> ShortCells(const std::vector<TrialSummary>& trials, int min_trials);
+
+// Table I's name of a method ("SwitchOpt (ours)"); the CLI name for unknown ones.
+std::string MethodDisplayName(const std::string& method);
+
+struct ReportInput {
+  std::vector<TrialSummary> trials;
+  int skipped_lines = 0;  // torn or malformed lines of results.jsonl
+  int duplicates = 0;     // later lines for an already-read key (ignored)
+};
+// Reads DIR/results.jsonl, keeping the first line of each key.
+ReportInput ReadReportInput(const std::string& results_path);
+
+std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>& rows);
+std::string TableCsv(const std::vector<MethodRow>& rows);
+
+}  // namespace switchopt

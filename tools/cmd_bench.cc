@@ -1,0 +1,185 @@
+// `switchopt bench`: the protocol of paper §III-B, every (scene, object, method, trial) as one independent
+// `switchopt trial`, results appended to DIR/results.jsonl (see tools/results_file.h). Reruns skip
+// trials already recorded. --list prints one self-contained command per trial for GNU parallel or a
+// Slurm array; --one runs one of those trials.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "tools/bench_runner.h"
+#include "tools/commands.h"
+#include "tools/trial_flags.h"
+
+namespace switchopt {
+namespace {
+
+// The flags that choose trials; all others are tuning flags, forwarded verbatim to listed trials.
+const std::set<std::string>& GridFlags() {
+  static const std::set<std::string> names = {"scenes", "objects", "methods", "trials", "seed0", "jobs", "list"};
+  return names;
+}
+
+bool IsBenchFlag(const std::string& name) { return GridFlags().count(name) || name == "out" || name == "one"; }
+
+std::string ShellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@") ==
+                        std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// The tuning flags as given ("--name value ...", sorted by name). With `with_threads` false, --threads
+// is left out: it changes speed, not results, so it is not part of the results' fingerprint.
+std::string TuningFlags(const Flags& flags, bool with_threads) {
+  std::string out;
+  for (const auto& [name, value] : flags.given()) {
+    if (IsBenchFlag(name) || (name == "threads" && !with_threads)) continue;
+    out += (out.empty() ? "--" : " --") + name + (value ? " " + ShellQuote(*value) : "");
+  }
+  return out;
+}
+
+template <typename T>
+std::vector<T> Unique(const std::vector<T>& items) {
+  std::vector<T> out;
+  for (const T& x : items)
+    if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+  return out;
+}
+
+std::vector<int> ParseScenes(const std::vector<std::string>& items) {
+  std::vector<int> scenes;
+  for (const std::string& s : items) {
+    const long id = ParseInt(s, "--scenes");
+    if (id < 0) throw UsageError("--scenes: scene ids are >= 0, got " + s);
+    ScenePath(static_cast<int>(id));  // unknown scene: std::invalid_argument listing the shipped ones
+    scenes.push_back(static_cast<int>(id));
+  }
+  return Unique(scenes);
+}
+
+std::vector<std::string> ResolveMethods(const std::vector<std::string>& requested) {
+  if (requested == std::vector<std::string>{"all"}) return MethodNames();
+  for (const std::string& m : requested)
+    if (std::find(MethodNames().begin(), MethodNames().end(), m) == MethodNames().end())
+      throw UsageError("--methods: unknown method '" + m + "' (all, single, multi, switchopt, switchopt-noexplore, switchopt-fullseed)");
+  return Unique(requested);
+}
+
+// Per scene, the requested objects that the scene has ("all": every object). An object that no selected
+// scene has is a usage error, not an empty benchmark.
+std::vector<std::vector<std::string>> ResolveObjects(const std::vector<int>& scenes,
+                                                     const std::map<int, std::unique_ptr<World>>& worlds,
+                                                     const std::vector<std::string>& requested) {
+  const bool all = requested == std::vector<std::string>{"all"};
+  std::vector<std::vector<std::string>> out;
+  std::set<std::string> found;
+  for (int scene : scenes) {
+    const std::vector<std::string>& names = worlds.at(scene)->object_names();
+    out.emplace_back();
+    for (const std::string& o : all ? names : Unique(requested))
+      if (std::find(names.begin(), names.end(), o) != names.end()) out.back().push_back(o), found.insert(o);
+  }
+  for (const std::string& o : all ? std::vector<std::string>{} : requested)
+    if (!found.count(o)) throw UsageError("--objects: no selected scene has object '" + o + "' (see 'switchopt scenes')");
+  return out;
+}
+
+// Keys already recorded; a line produced with other tuning flags means DIR belongs to another experiment.
+std::set<std::string> RecordedKeys(const std::string& dir, const std::string& tuning) {
+  std::set<std::string> keys;
+  ForEachResult(ResultsPath(dir), [&](const nlohmann::json& j) {
+    if (j.value("tuning", "") != tuning)
+      throw UsageError(dir + " holds results of other tuning flags ('" + j.value("tuning", "") + "', this run: '" +
+                       tuning + "'); use another --out");
+    keys.insert(j["key"].get<std::string>());
+  });
+  return keys;
+}
+
+void PrintList(const std::vector<BenchTrial>& trials, const std::string& dir, const std::string& forwarded) {
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string out = std::filesystem::absolute(dir).lexically_normal().string();
+  for (const BenchTrial& t : trials)
+    std::printf("%s bench --out %s --one %s%s%s\n", ShellQuote(exe).c_str(), ShellQuote(out).c_str(),
+                ShellQuote(t.Key()).c_str(), forwarded.empty() ? "" : " ", forwarded.c_str());
+}
+
+int RunOne(const std::string& key_text, const std::string& dir, const BenchSettings& settings) {
+  const BenchTrial trial = ParseTrialKey(key_text);
+  ResolveMethods({trial.method});
+  ScenePath(trial.scene);  // bad key parts are usage errors (exit 2), not failed trials
+  std::filesystem::create_directories(dir);
+  std::string recorded_tuning;
+  if (FindResult(ResultsPath(dir), trial.Key(), &recorded_tuning)) {
+    if (recorded_tuning != settings.tuning)
+      throw UsageError(trial.Key() + " is recorded in " + dir + " with other tuning flags ('" + recorded_tuning + "')");
+    std::fprintf(stderr, "%s: already in %s, skipped\n", trial.Key().c_str(), ResultsPath(dir).c_str());
+    return 0;
+  }
+  const auto worlds = LoadWorlds({trial.scene}, settings.base);
+  worlds.at(trial.scene)->ObjectBody(trial.object);  // unknown object: std::invalid_argument (exit 2)
+  ResultsWriter writer(ResultsPath(dir));
+  return RunBenchTrials({trial}, worlds, settings, writer) == 0 ? 0 : 1;
+}
+
+int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
+            const std::string& dir, const BenchSettings& settings) {
+  std::filesystem::create_directories(dir);
+  const std::set<std::string> done = RecordedKeys(dir, settings.tuning);
+  std::vector<BenchTrial> todo;
+  for (const BenchTrial& t : trials)
+    if (!done.count(t.Key())) todo.push_back(t);
+  std::fprintf(stderr, "bench: %zu trials, %zu already in %s, %zu to run (jobs %d, threads per trial %d)\n",
+               trials.size(), trials.size() - todo.size(), ResultsPath(dir).c_str(), todo.size(), settings.jobs,
+               settings.base.threads);
+  ResultsWriter writer(ResultsPath(dir));
+  const int failed = RunBenchTrials(todo, worlds, settings, writer);
+  if (failed) std::fprintf(stderr, "bench: %d trials failed and were not recorded; rerun to retry them\n", failed);
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int RunBench(Flags& flags) {
+  const std::string dir = flags.String("out", "");
+  const std::optional<std::string> one = flags.OptionalString("one");
+  BenchSettings settings;
+  ReadTrialTuningFlags(flags, &settings.base);
+  if (dir.empty()) throw UsageError("--out DIR is required");
+  if (one) {
+    for (const auto& [name, value] : flags.given())
+      if (GridFlags().count(name)) throw UsageError("--one runs one trial; --" + name + " does not apply");
+    flags.Finish();
+    settings.tuning = TuningFlags(flags, false);
+    return RunOne(*one, dir, settings);
+  }
+  const std::vector<int> scenes = ParseScenes(flags.StringList("scenes", {"10", "25", "27", "33", "148"}));
+  const std::vector<std::string> objects = flags.StringList("objects", {"all"});
+  const std::vector<std::string> methods = ResolveMethods(flags.StringList("methods", {"all"}));
+  const int trials = static_cast<int>(flags.Int("trials", 50, 1, 1000000));
+  const uint64_t seed0 = static_cast<uint64_t>(flags.Int("seed0", 0, 0, 1L << 61));
+  settings.jobs = static_cast<int>(flags.Int("jobs", 1, 1, 256));
+  const bool list = flags.Bool("list");
+  flags.Finish();
+  settings.tuning = TuningFlags(flags, false);
+  // Concurrent trials each on all cores would oversubscribe them; --threads given explicitly wins.
+  if (settings.jobs > 1 && !flags.given().count("threads")) settings.base.threads = 1;
+
+  const auto worlds = LoadWorlds(scenes, settings.base);
+  const BenchGrid grid{scenes, ResolveObjects(scenes, worlds, objects), methods, trials, seed0};
+  const std::vector<BenchTrial> all = ExpandTrials(grid);
+  if (list) {
+    // Listed trials run side by side, so they default to one thread each, like --jobs > 1.
+    std::string forwarded = TuningFlags(flags, true);
+    if (!flags.given().count("threads")) forwarded = "--threads 1" + (forwarded.empty() ? "" : " " + forwarded);
+    PrintList(all, dir, forwarded);
+    return 0;
+  }
+  return RunGrid(all, worlds, dir, settings);
+}
+
+}  // namespace switchopt

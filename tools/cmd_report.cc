@@ -1,0 +1,76 @@
+// `switchopt report DIR`: Table I from DIR/results.jsonl (DIR/table.md, DIR/table.csv) and the Fig. 2
+// merit plot (tools/plot_merit.py, only if /usr/bin/python3 has matplotlib: the plot is optional, the
+// tables are not, so a plot failure is a warning).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "models/robot_description.h"
+#include "tools/bench_report.h"
+#include "tools/commands.h"
+#include "tools/results_file.h"
+
+namespace switchopt {
+namespace {
+
+constexpr const char* kPython = "/usr/bin/python3";  // the system interpreter, which has python3-matplotlib
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+int ExitCode(int status) { return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+
+// Runs the plot script; every failure is reported on stderr and otherwise ignored.
+void Plot(const std::string& dir, const std::string& script_args) {
+  const std::string script = DataDirectory() + "/tools/plot_merit.py";
+  if (ExitCode(std::system((std::string(kPython) + " -c 'import matplotlib' > /dev/null 2>&1").c_str())) != 0) {
+    std::fprintf(stderr, "note: no Fig. 2 plot: %s with matplotlib is not available\n", kPython);
+    return;
+  }
+  const int code = ExitCode(std::system((std::string(kPython) + " " + Quote(script) + " " + Quote(dir) + script_args).c_str()));
+  if (code != 0) std::fprintf(stderr, "warning: the Fig. 2 plot failed (%s exit %d); the tables are written\n", script.c_str(), code);
+}
+
+}  // namespace
+
+int RunReport(Flags& flags) {
+  const int min_trials = static_cast<int>(flags.Int("min-trials", 0, 0, 1000000));
+  std::string plot_args;
+  for (const char* name : {"plot-scene", "plot-object", "plot-method"})
+    if (const auto v = flags.OptionalString(name)) plot_args += std::string(" --") + (name + 5) + " " + Quote(*v);
+  const bool no_plot = flags.Bool("no-plot");
+  flags.Finish();
+  if (flags.positional().size() != 1) throw UsageError("usage: switchopt report DIR [--min-trials N] [--no-plot]");
+  const std::string dir = flags.positional()[0];
+  if (!std::filesystem::exists(ResultsPath(dir))) throw UsageError("no " + ResultsPath(dir));
+
+  const ReportInput input = ReadReportInput(ResultsPath(dir));
+  if (input.trials.empty()) throw std::runtime_error(ResultsPath(dir) + " holds no complete result");
+  if (min_trials > 0) {
+    const std::vector<std::string> short_cells = ShortCells(input.trials, min_trials);
+    for (size_t i = 0; i < short_cells.size() && i < 20; ++i) std::fprintf(stderr, "  short: %s\n", short_cells[i].c_str());
+    if (!short_cells.empty())
+      throw std::runtime_error(std::to_string(short_cells.size()) + " (scene, object, method) cells have fewer than " +
+                               std::to_string(min_trials) + " trials; no table written");
+  }
+  const std::vector<MethodRow> rows = Aggregate(input.trials);
+  WriteText(dir + "/table.md", TableMarkdown(input, rows));
+  WriteText(dir + "/table.csv", TableCsv(rows));
+  std::printf("%zu trials -> %s/table.md, %s/table.csv\n", input.trials.size(), dir.c_str(), dir.c_str());
+  if (!no_plot) Plot(dir, plot_args);
+  return 0;
+}
+
+}  // namespace switchopt
