@@ -32,3 +32,12 @@ target_compile_definitions(grasp_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:sw
 find_package(benchmark CONFIG REQUIRED)
 add_executable(grasp_bench bench/grasp_bench.cc)
 target_link_libraries(grasp_bench PRIVATE switchopt_grasp benchmark::benchmark_main)
+
+set(SWITCHOPT_TEST_LIBS switchopt_planner)
+switchopt_test(switchopt_test switchopt_test.cc)
+
+add_executable(cli_test cli_test.cc)
+target_link_libraries(cli_test PRIVATE GTest::gtest_main)
+target_compile_definitions(cli_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
+add_dependencies(cli_test switchopt)
+gtest_discover_tests(cli_test)

@@ -1,0 +1,149 @@
+// SwitchOpt's rules (paper §II-B) against hand-computed values, tail reconstruction, and whole trials:
+// determinism, the no-exploration ablation, the identical initial target across methods.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/switchopt_rules.h"
+#include "planner/trial.h"
+#include "planner/trajectory.h"
+
+namespace switchopt {
+namespace {
+
+TEST(ShrinkingTail, MatchesEquation9ByHand) {
+  // N = 30, N_it = 200, s_min = 6: s_t = max(6, floor(30 - t/200 * 24)).
+  EXPECT_EQ(ShrinkingTail(0, 30, 200, 6), 30);
+  EXPECT_EQ(ShrinkingTail(1, 30, 200, 6), 29);    // floor(29.88)
+  EXPECT_EQ(ShrinkingTail(100, 30, 200, 6), 18);  // floor(18)
+  EXPECT_EQ(ShrinkingTail(199, 30, 200, 6), 6);   // floor(6.12)
+  EXPECT_EQ(ShrinkingTail(200, 30, 200, 6), 6);
+  EXPECT_EQ(ShrinkingTail(500, 30, 200, 6), 6);   // never below s_min
+  EXPECT_EQ(ShrinkingTail(5, 30, 0, 6), 6);       // max(1, N_it) guards N_it = 0
+}
+
+TEST(HorizonFromTail, ClampsToTheRange) {
+  SwitchOptOptions o;
+  EXPECT_EQ(HorizonFromTail(3, o), 6);
+  EXPECT_EQ(HorizonFromTail(17, o), 17);
+  EXPECT_EQ(HorizonFromTail(45, o), 30);
+}
+
+TEST(LogMeritSlope, FitsAnExponentialExactly) {
+  std::vector<double> m;
+  for (int k = 0; k < 20; ++k) m.push_back(2.0 * std::exp(-0.3 * k));
+  EXPECT_NEAR(LogMeritSlope(m, 12), -0.3, 1e-12);
+  // By hand: log merits 0, log 2, log 4 at x = 0, 1, 2 -> slope log 2.
+  EXPECT_NEAR(LogMeritSlope({1.0, 2.0, 4.0}, 12), std::log(2.0), 1e-12);
+  // Only the last `window` values count.
+  EXPECT_NEAR(LogMeritSlope({100.0, 1.0, 1.0, 1.0}, 3), 0.0, 1e-12);
+  EXPECT_EQ(LogMeritSlope({5.0}, 12), 0.0);
+}
+
+TEST(PredictMerit, IsEquation8) { EXPECT_NEAR(PredictMerit(0.2, -0.1, 10), 0.2 * std::exp(-1.0), 1e-15); }
+
+TEST(Hysteresis, JustUnderTheThresholdDoesNotSwitchJustOverDoes) {
+  SwitchOptOptions o;  // tau_abs 1e-3, tau_rel 8e-3
+  const double m_stay = 1.0;  // threshold = max(1e-3, 8e-3) = 8e-3
+  EXPECT_DOUBLE_EQ(SwitchThreshold(m_stay, o), 8e-3);
+  EXPECT_FALSE(DecisionSwitch(m_stay - 8e-3 + 1e-9, m_stay, o));  // improvement just below the threshold
+  EXPECT_TRUE(DecisionSwitch(m_stay - 8e-3 - 1e-9, m_stay, o));   // just above it
+  EXPECT_DOUBLE_EQ(SwitchThreshold(0.01, o), 1e-3);               // small merits: the absolute floor
+}
+
+TEST(RebuildTail, KeepsTheHeadBitForBitAndEndsAtTheCandidateIk) {
+  ProblemOptions p;
+  Trajectory head(p.num_waypoints);
+  for (int i = 0; i < p.num_waypoints; ++i) head[i] = JointVector::Constant(0.01 * i + 0.123456789);
+  JointVector q_standoff = JointVector::Constant(0.5), q_grasp = JointVector::Constant(0.7);
+  q_standoff.tail<2>().setZero();
+  q_grasp.tail<2>().setConstant(0.02);
+  const int first_free = 12;
+  const Trajectory x = RebuildTail(p, head, first_free, q_standoff, q_grasp, 0.04);
+  for (int i = 0; i < first_free; ++i) EXPECT_EQ(x[i], head[i]) << i;  // bit for bit
+  EXPECT_EQ(x[p.standoff_waypoint()], q_standoff);
+  EXPECT_EQ(x.back(), q_grasp);
+  // Full-seed reconstruction reuses nothing but the start.
+  const Trajectory full = RebuildTail(p, head, 1, q_standoff, q_grasp, 0.04);
+  EXPECT_EQ(full.front(), head.front());
+  for (int i = 1; i < p.standoff_waypoint(); ++i) {
+    const double s = static_cast<double>(i) / p.standoff_waypoint();
+    JointVector expected = head[0] + s * (q_standoff - head[0]);
+    expected.tail<2>().setZero();  // fingers closed before the standoff
+    EXPECT_LT((full[i] - expected).norm(), 1e-12) << i;
+  }
+}
+
+class TrialTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = World::Load(10).release();
+    world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
+  }
+  static void TearDownTestSuite() { delete world_; }
+  static TrialOptions Small(const std::string& method, uint64_t seed) {
+    TrialOptions o;
+    o.scene = 10;
+    o.object = "035_power_drill";
+    o.method = method;
+    o.seed = seed;
+    o.grasps = 60;
+    o.switchopt.n_it = 40;
+    o.sqp.max_steps = 60;
+    o.threads = 2;
+    return o;
+  }
+  static World* world_;
+};
+World* TrialTest::world_ = nullptr;
+
+TEST_F(TrialTest, SameSeedSameResult) {
+  const TrialResult a = RunTrial(*world_, Small("switchopt", 3));
+  const TrialResult b = RunTrial(*world_, Small("switchopt", 3));
+  EXPECT_EQ(a.best_merit, b.best_merit);
+  EXPECT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.switches.size(), b.switches.size());
+  for (size_t i = 0; i < a.switches.size(); ++i) EXPECT_EQ(a.switches[i].to, b.switches[i].to);
+  EXPECT_EQ(a.trajectory, b.trajectory);
+}
+
+TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
+  const int initial = RunTrial(*world_, Small("single", 5)).initial_target;
+  for (const char* m : {"switchopt", "switchopt-noexplore", "switchopt-fullseed"})
+    EXPECT_EQ(RunTrial(*world_, Small(m, 5)).initial_target, initial) << m;
+}
+
+TEST_F(TrialTest, NoExplorationAblationNeverExplores) {
+  for (uint64_t seed : {1, 2}) {
+    for (const SwitchRecord& s : RunTrial(*world_, Small("switchopt-noexplore", seed)).switches)
+      EXPECT_EQ(s.kind, "decision");
+  }
+}
+
+TEST_F(TrialTest, StartIsExactAndLimitsHold) {
+  const TrialResult r = RunTrial(*world_, Small("single", 0));
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_EQ(r.trajectory.front(), StartConfiguration());
+  for (const JointVector& q : r.trajectory) {
+    EXPECT_TRUE((q.array() >= world_->lower_limits().array()).all());
+    EXPECT_TRUE((q.array() <= world_->upper_limits().array()).all());
+  }
+}
+
+TEST_F(TrialTest, UnknownObjectIsAnInvalidArgument) {
+  TrialOptions o = Small("single", 0);
+  o.object = "999_unicorn";
+  EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
+  o = Small("bogus-method", 0);
+  EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
+}
+
+TEST_F(TrialTest, ObjectWithoutReachableGraspIsReportedAsSuch) {
+  // The bowl has no graspable width for the PAL gripper as modelled (see the README).
+  TrialOptions o = Small("single", 0);
+  o.object = "024_bowl";
+  EXPECT_THROW(RunTrial(*world_, o), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace switchopt
