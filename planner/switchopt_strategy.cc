@@ -79,7 +79,12 @@ class SwitchOptRun {
     // switch cost: skip the evaluation when that is already out of reach.
     const double cutoff = explore ? std::numeric_limits<double>::infinity() : m_stay - SwitchThreshold(m_stay, o_);
     if (!explore && cutoff <= scoring.switch_cost) return;
+    const double t0 = ctx_.recorder.ElapsedMs();
+    const int before = candidates_.exact_evaluations();
     const CandidateScore best = candidates_.Best(ctx_.solver.trajectory(), Alternatives(), scoring, cutoff);
+    ctx_.candidate_eval_ms += ctx_.recorder.ElapsedMs() - t0;
+    ctx_.candidate_evaluations += candidates_.exact_evaluations() - before;
+    ++ctx_.decision_points;
     if (!best.valid) return;
     const bool decision = DecisionSwitch(best.m_hat, m_stay, o_);
     if (!decision && !explore) return;

@@ -80,6 +80,9 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
   r.termination = MakeStrategy(options.method)->Run(ctx);
   r.time_to_finish_ms = recorder.ElapsedMs();
   r.reachable_checked = ik.computed();
+  r.decision_points = ctx.decision_points;
+  r.candidate_evaluations = ctx.candidate_evaluations;
+  r.candidate_eval_ms = ctx.candidate_eval_ms;
   FillOutcome(options, recorder, solver, &r);
   return r;
 }

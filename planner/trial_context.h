@@ -48,6 +48,10 @@ struct TrialContext {
   std::mt19937_64& rng;            // the strategy's own stream (exploration draws)
   const TrialOptions& options;
   std::vector<int> candidate_order;  // a seeded permutation of all candidates; front = the initial target
+  // Cost accounting of SwitchOpt's candidate evaluation (reported in the result).
+  int candidate_evaluations = 0;     // exact merit evaluations of rebuilt candidates
+  int decision_points = 0;           // iterations at which candidates were scored
+  double candidate_eval_ms = 0;      // wall time spent scoring candidates (IK prefetch included)
 
   GraspTarget Target(int candidate) const;
   // The paper's seed: start -> standoff IK -> grasp IK. The candidate must be reachable.

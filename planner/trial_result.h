@@ -58,6 +58,8 @@ struct TrialResult {
   double min_distance_m = 0;         // smallest robot-scene/self distance along the checked path
   std::string first_collision;       // "geomA|geomB at segment i" when not collision-free
   std::string termination;
+  int decision_points = 0, candidate_evaluations = 0;  // SwitchOpt's candidate scoring (0 for baselines)
+  double candidate_eval_ms = 0;
   Trajectory trajectory;             // the final (best-restored) trajectory
   Trajectory initial_trajectory;     // the first seed (for plan.png)
   std::vector<IterationRecord> history;

@@ -81,6 +81,9 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"min_distance_m", r.min_distance_m},
             {"first_collision", r.first_collision},
             {"termination", r.termination},
+            {"decision_points", r.decision_points},
+            {"candidate_evaluations", r.candidate_evaluations},
+            {"candidate_eval_ms", r.candidate_eval_ms},
             {"trajectory", TrajectoryJson(r.trajectory)},
             {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
             {"error", r.error}};

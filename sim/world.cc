@@ -16,6 +16,7 @@ namespace {
 
 constexpr const char* kSceneVfsName = "scene.xml";
 constexpr const char* kMainVfsName = "robot_scene.xml";
+constexpr int kQueryStack = 250000;  // mjtNums (2 MB): ample for mj_kinematics, mj_comPos, mj_collision
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -88,6 +89,10 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   } catch (const MujocoError& e) {
     throw std::runtime_error("cannot load scene '" + scene_path + "': " + e.what());
   }
+  // Queries (kinematics, collision) need little scratch stack; the compiled default is sized for the
+  // constraint solver (44 MB, zeroed by every mj_makeData). NewPhysicsModel restores it.
+  physics_nstack_ = model_->nstack;
+  model_->nstack = kQueryStack;
   IndexPlanningGroup();
   ClassifyGeoms();
   SetStartConfiguration();
@@ -178,6 +183,7 @@ void World::SetQueryDistance(double distance_m) {
 
 mjModel* World::NewPhysicsModel() const {
   mjModel* m = mj_copyModel(nullptr, model_);
+  m->nstack = physics_nstack_;
   for (int g = 0; g < m->ngeom; ++g) {
     if (is_robot_geom_[g]) {
       m->geom_margin[g] = 0;

@@ -89,6 +89,7 @@ class World {
   std::vector<double> start_qpos_;
   double table_height_m_ = 0.0;
   double query_distance_m_ = 0.0;
+  int physics_nstack_ = 0;
 };
 
 }  // namespace switchopt

@@ -41,3 +41,9 @@ target_link_libraries(cli_test PRIVATE GTest::gtest_main)
 target_compile_definitions(cli_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
 add_dependencies(cli_test switchopt)
 gtest_discover_tests(cli_test)
+
+# --- benchmark harness: bench, report (issue: Table I / Fig. 2).
+set(SWITCHOPT_TEST_LIBS switchopt_cli)
+switchopt_test(bench_test bench_test.cc)
+add_dependencies(bench_test switchopt)  # the CLI tests run the binary
+target_compile_definitions(bench_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")

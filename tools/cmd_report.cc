@@ -69,6 +69,7 @@ int RunReport(Flags& flags) {
   WriteText(dir + "/table.md", TableMarkdown(input, rows));
   WriteText(dir + "/table.csv", TableCsv(rows));
   std::printf("%zu trials -> %s/table.md, %s/table.csv\n", input.trials.size(), dir.c_str(), dir.c_str());
+  std::fflush(stdout);  // before the script's output
   if (!no_plot) Plot(dir, plot_args);
   return 0;
 }

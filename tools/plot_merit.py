@@ -96,14 +96,17 @@ def plot(trials, examples, args, out):
     q = f"{100 * args.quantiles[0]:.0f}–{100 * args.quantiles[1]:.0f} %"
     ax.fill_between(it, lo, hi, color="tab:blue", alpha=0.25, linewidth=0, label=f"{q} of {len(runs)} trials")
     ax.plot(it, med, color="tab:blue", linewidth=1.2, label="median")
+    kinds = set()
     for color, seed in zip(("tab:red", "tab:green"), examples):
         r = trials[seed]
+        kinds.update(s["kind"] for s in r["switches"])
         hist = np.array(r["history"], dtype=float)
         ax.plot(hist[:, ITERATION], np.maximum(hist[:, MERIT], floor), color=color, linewidth=1.0, label=f"trial seed {seed}")
         for s in r["switches"]:
             ax.axvline(s["iteration"], color=color, linestyle=SWITCH_STYLES.get(s["kind"], "-"), linewidth=0.8, alpha=0.8)
-    for kind, style in SWITCH_STYLES.items():  # legend entries for the switch line styles
-        ax.plot([], [], color="gray", linestyle=style, linewidth=0.8, label=f"{kind} switch")
+    for kind, style in SWITCH_STYLES.items():  # legend entries for the switch kinds drawn
+        if kind in kinds:
+            ax.plot([], [], color="gray", linestyle=style, linewidth=0.8, label=f"{kind} switch")
     ax.set_yscale("log")
     ax.set_xlabel("iteration")
     ax.set_ylabel("merit")

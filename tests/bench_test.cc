@@ -1,0 +1,313 @@
+// `switchopt bench` / `switchopt report`: the Table I aggregation on hand-made results, the results file's
+// tolerance of a torn last line, and the CLI end to end on a deliberately small benchmark (few grasps,
+// short optimizations) so that it runs in seconds.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "planner/trial_options.h"
+#include "planner/trial_result_json.h"
+#include "tools/bench_report.h"
+#include "tools/bench_trials.h"
+#include "tools/results_file.h"
+
+#ifndef SWITCHOPT_BINARY
+#error "SWITCHOPT_BINARY must be defined (path of the switchopt executable)"
+#endif
+
+namespace switchopt {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A fresh directory per test process (ctest runs each test in its own process).
+std::string TempDir(const std::string& name) {
+  const std::string dir = "/tmp/switchopt_bench_test_" + std::to_string(getpid()) + "_" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+RunResult RunShell(const std::string& command, const std::string& dir) {
+  const std::string out = dir + "/cli_stdout.txt", err = dir + "/cli_stderr.txt";
+  const int status = std::system((command + " > " + out + " 2> " + err).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(out), ReadText(err)};
+}
+
+RunResult RunCli(const std::string& args, const std::string& dir) { return RunShell(std::string(SWITCHOPT_BINARY) + " " + args, dir); }
+
+// A results line as the bench writes it, with the metrics given.
+json Line(int scene, const std::string& object, const std::string& method, long seed, double merit, double best_ms,
+          double finish_ms, bool success, bool no_grasp = false) {
+  TrialResult r;
+  r.scene = scene;
+  r.object = object;
+  r.method = method;
+  r.seed = seed;
+  r.best_merit = r.final_merit = merit;
+  r.time_to_best_ms = best_ms;
+  r.time_to_finish_ms = finish_ms;
+  r.success = success;
+  r.collision_free = success;
+  r.initial_target = 7;
+  if (no_grasp) r.error = "no reachable grasp candidate";
+  json j = ToJson(r, true);
+  j["key"] = BenchTrial{scene, object, method, static_cast<uint64_t>(seed)}.Key();
+  j["tuning"] = "";
+  return j;
+}
+
+void WriteLines(const std::string& path, const std::vector<json>& lines) {
+  std::ofstream out(path);
+  for (const json& j : lines) out << j.dump() << "\n";
+}
+
+const MethodRow& FindRow(const std::vector<MethodRow>& rows, const std::string& group, const std::string& method) {
+  const auto it = std::find_if(rows.begin(), rows.end(), [&](const MethodRow& r) { return r.group == group && r.method == method; });
+  if (it == rows.end()) throw std::runtime_error("no row " + group + " " + method);
+  return *it;
+}
+
+// Hand-made results: switchopt on two objects of scene 10 (one trial without a reachable grasp) and
+// single on one object of scene 25.
+std::vector<json> HandMadeLines() {
+  return {Line(10, "035_power_drill", "switchopt", 0, 0.01, 100, 1000, true),
+          Line(10, "035_power_drill", "switchopt", 1, 0.02, 300, 3000, true),
+          Line(10, "005_tomato_soup_can", "switchopt", 0, 0.06, 200, 2000, false),
+          Line(10, "005_tomato_soup_can", "switchopt", 1, 0, 0, 0, false, /*no_grasp=*/true),
+          Line(25, "004_sugar_box", "single", 0, 0.5, 50, 60, false)};
+}
+
+TEST(BenchReportTest, AggregatesLikeTableOneByHand) {
+  const std::string dir = TempDir("aggregate");
+  WriteLines(ResultsPath(dir), HandMadeLines());
+  const ReportInput input = ReadReportInput(ResultsPath(dir));
+  ASSERT_EQ(input.trials.size(), 5u);
+  const std::vector<MethodRow> rows = Aggregate(input.trials);
+
+  const MethodRow& all = FindRow(rows, "all", "switchopt");
+  EXPECT_EQ(all.trials, 4);
+  EXPECT_EQ(all.no_grasp, 1);
+  // Over the three trials with a grasp: merits 0.01, 0.02, 0.06.
+  EXPECT_NEAR(all.best_merit.mean, 0.03, 1e-12);
+  EXPECT_NEAR(all.best_merit.std, std::sqrt((0.0004 + 0.0001 + 0.0009) / 2), 1e-12);
+  EXPECT_NEAR(all.time_to_best_ms.mean, 200, 1e-9);
+  EXPECT_NEAR(all.time_to_best_ms.std, 100, 1e-9);
+  EXPECT_NEAR(all.time_to_finish_ms.mean, 2000, 1e-9);
+  EXPECT_NEAR(all.time_to_finish_ms.median, 2000, 1e-9);
+  EXPECT_NEAR(all.success_rate, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(all.success_rate_all, 2.0 / 4, 1e-12);
+
+  const MethodRow& drill = FindRow(rows, "scene:10/object:035_power_drill", "switchopt");
+  EXPECT_EQ(drill.trials, 2);
+  EXPECT_NEAR(drill.time_to_finish_ms.median, 2000, 1e-9);  // even count: mean of the middle two
+  EXPECT_NEAR(drill.success_rate, 1.0, 1e-12);
+  const MethodRow& can = FindRow(rows, "scene:10/object:005_tomato_soup_can", "switchopt");
+  EXPECT_EQ(can.no_grasp, 1);
+  EXPECT_EQ(can.best_merit.std, 0);  // one trial with a grasp
+  const MethodRow& single = FindRow(rows, "scene:25", "single");
+  EXPECT_EQ(single.trials, 1);
+  EXPECT_NEAR(single.success_rate, 0.0, 1e-12);
+  EXPECT_THROW(FindRow(rows, "scene:25", "switchopt"), std::runtime_error);
+
+  // Table I order within a group: single before switchopt.
+  EXPECT_EQ(rows[0].method, "single");
+  EXPECT_EQ(rows[1].method, "switchopt");
+  const std::string md = TableMarkdown(input, rows);
+  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 0.0300 ± 0.0265 | 200.0 ± 100.0 | 2000.0 ± 1000.0 | 2000.0 | 66.7% | 4 | 1 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("### Scene 10, 035_power_drill"), std::string::npos);
+  const std::string csv = TableCsv(rows);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + static_cast<long>(rows.size()));
+  EXPECT_NE(csv.find("\nall,switchopt,4,1,0.03,"), std::string::npos) << csv;
+}
+
+TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
+  std::vector<json> lines = HandMadeLines();
+  lines.push_back(Line(10, "035_power_drill", "single", 0, 0.2, 10, 20, false));
+  lines.back()["initial_target"] = 8;  // switchopt seed 0 started from 7
+  std::vector<TrialSummary> trials;
+  for (const json& j : lines) trials.push_back(SummaryFromJson(j));
+  EXPECT_EQ(InitialTargetMismatches(trials), std::vector<std::string>{"10/035_power_drill/0"});
+  // 3 objects x 2 methods = 6 cells; drill/switchopt and soup can/switchopt (no-grasp trial included)
+  // have 2 trials, the others fewer.
+  EXPECT_EQ(ShortCells(trials, 2).size(), 4u);
+  EXPECT_EQ(ShortCells(trials, 1).size(), 2u);  // sugar box/switchopt and soup can/single are empty
+}
+
+TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
+  const std::string dir = TempDir("torn");
+  const std::vector<json> lines = HandMadeLines();
+  {
+    std::ofstream out(ResultsPath(dir));
+    out << lines[0].dump() << "\n" << lines[1].dump() << "\n";
+    const std::string third = lines[2].dump();
+    out << third.substr(0, third.size() / 2);  // what kill -9 in the middle of a write leaves
+  }
+  ReportInput input = ReadReportInput(ResultsPath(dir));
+  EXPECT_EQ(input.trials.size(), 2u);
+  EXPECT_EQ(input.skipped_lines, 1);
+  std::string tuning;
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[1]["key"], &tuning));
+  EXPECT_FALSE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));  // the torn trial is not done
+
+  ResultsWriter(ResultsPath(dir)).Append(lines[2]);  // the rerun of the torn trial
+  input = ReadReportInput(ResultsPath(dir));
+  EXPECT_EQ(input.trials.size(), 3u) << "the append must not be glued to the torn line";
+  EXPECT_EQ(input.skipped_lines, 1);
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));
+}
+
+TEST(BenchTrialsTest, KeysRoundTripAndEveryMethodSharesTheSeed) {
+  const BenchTrial t = ParseTrialKey("10 035_power_drill switchopt 7");
+  EXPECT_EQ(t.Key(), "10/035_power_drill/switchopt/7");
+  EXPECT_EQ(ParseTrialKey(t.Key()).Key(), t.Key());
+  EXPECT_THROW(ParseTrialKey("10/035_power_drill/switchopt"), std::invalid_argument);
+  EXPECT_THROW(ParseTrialKey("10/035_power_drill/switchopt/x"), std::invalid_argument);
+  const std::vector<BenchTrial> trials = ExpandTrials({{10, 25}, {{"a", "b"}, {"c"}}, {"single", "switchopt"}, 3, 5});
+  ASSERT_EQ(trials.size(), 3u * 3u * 2u);
+  EXPECT_EQ(trials[0].Key(), "10/a/single/5");
+  EXPECT_EQ(trials[1].Key(), "10/a/switchopt/5");
+  EXPECT_EQ(trials[2].Key(), "10/a/single/6");
+  EXPECT_EQ(trials.back().Key(), "25/c/switchopt/7");
+}
+
+// Small enough for seconds on two cores, still every method with switches and restarts.
+const std::string kFastFlags = " --grasps 20 --n-it 30 --max-steps 40";
+
+std::map<std::string, json> ResultsByKey(const std::string& dir) {
+  std::map<std::string, json> out;
+  ForEachResult(ResultsPath(dir), [&](const json& j) { out[j["key"]] = j; });
+  return out;
+}
+
+TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
+  const std::string dir = TempDir("e2e");
+  const RunResult bench = RunCli("bench --scenes 10 --objects 035_power_drill,005_tomato_soup_can --trials 2 --jobs 2 --out " +
+                                     dir + kFastFlags, dir);
+  ASSERT_EQ(bench.code, 0) << bench.err;
+  const std::map<std::string, json> results = ResultsByKey(dir);
+  EXPECT_EQ(Lines(ResultsPath(dir)).size(), 2u * 2u * MethodNames().size());
+  EXPECT_EQ(results.size(), 2u * 2u * MethodNames().size());
+  for (const auto& [key, j] : results) {
+    EXPECT_EQ(j["error"], "") << key;
+    EXPECT_FALSE(j["history"].empty()) << key;
+  }
+  // Every method of one trial index starts from the same target.
+  EXPECT_EQ(results.at("10/035_power_drill/single/1")["initial_target"], results.at("10/035_power_drill/switchopt/1")["initial_target"]);
+
+  const RunResult report = RunCli("report " + dir, dir);
+  ASSERT_EQ(report.code, 0) << report.err;
+  const std::string csv = ReadText(dir + "/table.csv");
+  const std::string md = ReadText(dir + "/table.md");
+  for (const std::string& m : MethodNames()) {
+    EXPECT_NE(csv.find("\nall," + m + ",4,0,"), std::string::npos) << m << "\n" << csv;
+    EXPECT_NE(csv.find("\nscene:10/object:035_power_drill," + m + ",2,0,"), std::string::npos) << m;
+    EXPECT_NE(md.find("(`" + m + "`)"), std::string::npos) << m;
+  }
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::exists(dir + "/merit_scene10_power_drill.png")) << report.err;
+  }
+}
+
+TEST(BenchCommandTest, RerunSkipsFinishedTrialsAndRerunsATornOne) {
+  const std::string dir = TempDir("rerun");
+  const std::string args = "bench --scenes 10 --objects 035_power_drill --methods single,switchopt --trials 2 --out " + dir + kFastFlags;
+  ASSERT_EQ(RunCli(args, dir).code, 0);
+  ASSERT_EQ(Lines(ResultsPath(dir)).size(), 4u);
+  const RunResult again = RunCli(args, dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(Lines(ResultsPath(dir)).size(), 4u);
+  EXPECT_NE(again.err.find("4 already in"), std::string::npos) << again.err;
+
+  // Tear the last line, as kill -9 mid-write would: the rerun runs exactly that trial again.
+  const std::string text = ReadText(ResultsPath(dir));
+  const size_t last = text.rfind('\n', text.size() - 2) + 1;
+  std::ofstream(ResultsPath(dir), std::ios::trunc) << text.substr(0, last + (text.size() - last) / 2);
+  const RunResult repaired = RunCli(args, dir);
+  ASSERT_EQ(repaired.code, 0) << repaired.err;
+  EXPECT_NE(repaired.err.find("torn"), std::string::npos) << repaired.err;
+  EXPECT_NE(repaired.err.find("1 to run"), std::string::npos) << repaired.err;
+  EXPECT_EQ(ResultsByKey(dir).size(), 4u);
+
+  // Other tuning flags into the same directory would mix experiments.
+  EXPECT_EQ(RunCli("bench --scenes 10 --objects 035_power_drill --trials 1 --out " + dir + " --grasps 21", dir).code, 2);
+}
+
+TEST(BenchCommandTest, ListedLinesRunOneTrialEachAndDoNotDependOnJobs) {
+  const std::string dir = TempDir("list");
+  const std::string grid = "--scenes 10 --objects 035_power_drill --methods single,switchopt,multi --trials 1" + kFastFlags;
+  const RunResult list = RunCli("bench --list --out " + dir + "/listed " + grid, dir);
+  ASSERT_EQ(list.code, 0) << list.err;
+  std::istringstream lines(list.out);
+  std::vector<std::string> commands;
+  for (std::string line; std::getline(lines, line);) commands.push_back(line);
+  ASSERT_EQ(commands.size(), 3u);
+  EXPECT_NE(commands[0].find(" --one 10/035_power_drill/single/0 "), std::string::npos) << commands[0];
+  for (const std::string& c : commands) ASSERT_EQ(RunShell(c, dir).code, 0) << c;
+  EXPECT_EQ(RunShell(commands[0], dir).code, 0);  // already recorded: skipped
+  EXPECT_EQ(Lines(ResultsPath(dir + "/listed")).size(), 3u);
+
+  // The same trials in one process with two jobs give the same optimization (only timings differ).
+  ASSERT_EQ(RunCli("bench --jobs 2 --out " + dir + "/pooled " + grid, dir).code, 0);
+  const auto listed = ResultsByKey(dir + "/listed"), pooled = ResultsByKey(dir + "/pooled");
+  ASSERT_EQ(pooled.size(), 3u);
+  for (const auto& [key, j] : listed) {
+    ASSERT_TRUE(pooled.count(key)) << key;
+    EXPECT_EQ(j["best_merit"], pooled.at(key)["best_merit"]) << key;
+    EXPECT_EQ(j["iterations"], pooled.at(key)["iterations"]) << key;
+    EXPECT_EQ(j["switches"], pooled.at(key)["switches"]) << key;
+  }
+}
+
+TEST(BenchCommandTest, BadInputExitsTwoWithOneLine) {
+  const std::string dir = TempDir("bad");
+  WriteLines(ResultsPath(dir + "/r"), HandMadeLines());
+  for (const std::string& args : std::vector<std::string>{"bench --scenes 10 --trials 1", "bench --out " + dir + " --trials 0", "bench --out " + dir + " --methods foo",
+        "bench --out " + dir + " --scenes 999", "bench --out " + dir + " --scenes 10 --objects no_such_object",
+        "bench --out " + dir + " --colour red", "bench --out " + dir + " --n-it 0",
+        "bench --out " + dir + " --one 10/035_power_drill/switchopt", "bench --out " + dir + " --one 10/035_power_drill/nope/0",
+        "bench --out " + dir + " --one 10/no_such_object/switchopt/0",
+        "bench --out " + dir + " --one 10/035_power_drill/switchopt/0 --scenes 10", "report",
+        "report " + dir + "/missing", "report " + dir + "/r --min-trials -1", "report " + dir + "/r --colour red"}) {
+    const RunResult r = RunCli(args, dir);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(ResultsPath(dir))) << "no trial may have run";
+  // --min-trials: too few trials per cell is a failure (exit 1) that writes no table.
+  const RunResult short_report = RunCli("report " + dir + "/r --no-plot --min-trials 50", dir);
+  EXPECT_EQ(short_report.code, 1) << short_report.err;
+  EXPECT_FALSE(fs::exists(dir + "/r/table.md"));
+  EXPECT_EQ(RunCli("report " + dir + "/r --no-plot --min-trials 1 --colour", dir).code, 2);
+}
+
+}  // namespace
+}  // namespace switchopt
