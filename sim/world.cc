@@ -93,6 +93,9 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   // constraint solver (44 MB, zeroed by every mj_makeData). NewPhysicsModel restores it.
   physics_nstack_ = model_->nstack;
   model_->nstack = kQueryStack;
+  // multiccd (several contacts per convex pair) keeps cylinders standing in physics; a distance query
+  // needs only the closest contact of a pair, at a fraction of the cost.
+  model_->opt.enableflags &= ~mjENBL_MULTICCD;
   IndexPlanningGroup();
   ClassifyGeoms();
   SetStartConfiguration();
@@ -184,6 +187,7 @@ void World::SetQueryDistance(double distance_m) {
 mjModel* World::NewPhysicsModel() const {
   mjModel* m = mj_copyModel(nullptr, model_);
   m->nstack = physics_nstack_;
+  m->opt.enableflags |= mjENBL_MULTICCD;
   for (int g = 0; g < m->ngeom; ++g) {
     if (is_robot_geom_[g]) {
       m->geom_margin[g] = 0;

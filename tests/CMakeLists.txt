@@ -47,3 +47,9 @@ set(SWITCHOPT_TEST_LIBS switchopt_cli)
 switchopt_test(bench_test bench_test.cc)
 add_dependencies(bench_test switchopt)  # the CLI tests run the binary
 target_compile_definitions(bench_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
+
+# --- benchmarks (Google Benchmark): they report what they measure; run by hand, not by ctest.
+add_executable(sim_bench bench/sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE switchopt_sim benchmark::benchmark_main)
+add_executable(planner_bench bench/planner_bench.cc)
+target_link_libraries(planner_bench PRIVATE switchopt_planner benchmark::benchmark_main)

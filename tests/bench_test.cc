@@ -289,6 +289,7 @@ TEST(BenchCommandTest, ListedLinesRunOneTrialEachAndDoNotDependOnJobs) {
 
 TEST(BenchCommandTest, BadInputExitsTwoWithOneLine) {
   const std::string dir = TempDir("bad");
+  fs::create_directories(dir + "/r");
   WriteLines(ResultsPath(dir + "/r"), HandMadeLines());
   for (const std::string& args : std::vector<std::string>{"bench --scenes 10 --trials 1", "bench --out " + dir + " --trials 0", "bench --out " + dir + " --methods foo",
         "bench --out " + dir + " --scenes 999", "bench --out " + dir + " --scenes 10 --objects no_such_object",
