@@ -28,13 +28,22 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A fresh directory per test process (ctest runs each test in its own process).
-std::string TempDir(const std::string& name) {
-  const std::string dir = "/tmp/switchopt_bench_test_" + std::to_string(getpid()) + "_" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory per test process (ctest runs each test in its own process), removed when the test
+// passed and kept for a look when it failed.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name) : dir_("/tmp/switchopt_bench_test_" + std::to_string(getpid()) + "_" + name) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~TempDir() {
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
+  }
+  operator std::string() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
@@ -106,7 +115,8 @@ std::vector<json> HandMadeLines() {
 }
 
 TEST(BenchReportTest, AggregatesLikeTableOneByHand) {
-  const std::string dir = TempDir("aggregate");
+  const TempDir temp("aggregate");
+  const std::string dir = temp;
   WriteLines(ResultsPath(dir), HandMadeLines());
   const ReportInput input = ReadReportInput(ResultsPath(dir));
   ASSERT_EQ(input.trials.size(), 5u);
@@ -163,7 +173,8 @@ TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
 }
 
 TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
-  const std::string dir = TempDir("torn");
+  const TempDir temp("torn");
+  const std::string dir = temp;
   const std::vector<json> lines = HandMadeLines();
   {
     std::ofstream out(ResultsPath(dir));
@@ -209,7 +220,8 @@ std::map<std::string, json> ResultsByKey(const std::string& dir) {
 }
 
 TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
-  const std::string dir = TempDir("e2e");
+  const TempDir temp("e2e");
+  const std::string dir = temp;
   const RunResult bench = RunCli("bench --scenes 10 --objects 035_power_drill,005_tomato_soup_can --trials 2 --jobs 2 --out " +
                                      dir + kFastFlags, dir);
   ASSERT_EQ(bench.code, 0) << bench.err;
@@ -238,7 +250,8 @@ TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
 }
 
 TEST(BenchCommandTest, RerunSkipsFinishedTrialsAndRerunsATornOne) {
-  const std::string dir = TempDir("rerun");
+  const TempDir temp("rerun");
+  const std::string dir = temp;
   const std::string args = "bench --scenes 10 --objects 035_power_drill --methods single,switchopt --trials 2 --out " + dir + kFastFlags;
   ASSERT_EQ(RunCli(args, dir).code, 0);
   ASSERT_EQ(Lines(ResultsPath(dir)).size(), 4u);
@@ -262,7 +275,8 @@ TEST(BenchCommandTest, RerunSkipsFinishedTrialsAndRerunsATornOne) {
 }
 
 TEST(BenchCommandTest, ListedLinesRunOneTrialEachAndDoNotDependOnJobs) {
-  const std::string dir = TempDir("list");
+  const TempDir temp("list");
+  const std::string dir = temp;
   const std::string grid = "--scenes 10 --objects 035_power_drill --methods single,switchopt,multi --trials 1" + kFastFlags;
   const RunResult list = RunCli("bench --list --out " + dir + "/listed " + grid, dir);
   ASSERT_EQ(list.code, 0) << list.err;
@@ -288,7 +302,8 @@ TEST(BenchCommandTest, ListedLinesRunOneTrialEachAndDoNotDependOnJobs) {
 }
 
 TEST(BenchCommandTest, BadInputExitsTwoWithOneLine) {
-  const std::string dir = TempDir("bad");
+  const TempDir temp("bad");
+  const std::string dir = temp;
   fs::create_directories(dir + "/r");
   WriteLines(ResultsPath(dir + "/r"), HandMadeLines());
   for (const std::string& args : std::vector<std::string>{"bench --scenes 10 --trials 1", "bench --out " + dir + " --trials 0", "bench --out " + dir + " --methods foo",

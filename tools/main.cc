@@ -7,6 +7,7 @@
 
 #include "sim/mujoco_errors.h"
 #include "tools/commands.h"
+#include "tools/trial_flags.h"
 
 namespace {
 
@@ -31,6 +32,7 @@ const std::map<std::string, Command>& Commands() {
 void PrintUsage(std::FILE* out) {
   std::fprintf(out, "usage: switchopt <command> [flags]\n\ncommands:\n");
   for (const auto& [name, c] : Commands()) std::fprintf(out, "  %-8s %s\n", name.c_str(), c.summary);
+  std::fprintf(out, "\ntuning flags of trial and bench (defaults in parentheses):\n%s", switchopt::TrialTuningFlagsHelp().c_str());
 }
 
 }  // namespace

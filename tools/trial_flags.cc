@@ -1,5 +1,7 @@
 #include "tools/trial_flags.h"
 
+#include <cstdio>
+
 namespace switchopt {
 
 void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
@@ -45,16 +47,31 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   if (const std::string e = o->Validate(); !e.empty()) throw UsageError(e);
 }
 
-const char* TrialTuningFlagsHelp() {
-  return "  --grasps K (300)  --grasp-seed N (0)  --threads T (0 = all cores)  --success-merit M (0.03)\n"
-         "  problem: --waypoints N (30) --standoff-from-end S (6) --standoff-m D (0.10) --w-velocity (0.002)\n"
-         "           --w-cartesian-pos (0.05) --w-cartesian-rot (0.005) --w-goal-pos (100) --w-goal-rot (4)\n"
-         "           --w-standoff-pos (100) --w-standoff-rot (4) --margin-env (0.01) --margin-self (0.01)\n"
-         "           --margin-gripper-env (0.005) --margin-target (0.002) --query-distance (0.025)\n"
-         "  SQP: --trust-box (0.1) --penalty (10) --max-steps (300) --stagnation-window (10) --stagnation-rel (1e-3)\n"
-         "  SwitchOpt: --lambda-sw (0.05) --w-slope (12) --epsilon-explore (0.1) --n-it (200) --tau-abs (1e-3)\n"
-         "           --tau-rel (8e-3) --horizon-min (6) --horizon-max (30) --rho-tail (1e-3) --rho-ik (1e-2)\n"
-         "           --b-cold-initial (-0.1) --refine-max-steps (100)\n";
+std::string TrialTuningFlagsHelp() {
+  // Printed from a default-constructed TrialOptions, so the help can never disagree with the code.
+  const TrialOptions o;
+  const ProblemOptions& p = o.problem;
+  const SqpOptions& s = o.sqp;
+  const SwitchOptOptions& w = o.switchopt;
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
+                "  problem: --waypoints N (%d) --standoff-from-end S (%d) --standoff-m D (%g) --w-velocity (%g)\n"
+                "           --w-cartesian-pos (%g) --w-cartesian-rot (%g) --w-goal-pos (%g) --w-goal-rot (%g)\n"
+                "           --w-standoff-pos (%g) --w-standoff-rot (%g) --margin-env (%g) --margin-self (%g)\n"
+                "           --margin-gripper-env (%g) --margin-target (%g) --query-distance (%g)\n"
+                "  SQP: --trust-box (%g) --penalty (%g) --max-steps (%d) --stagnation-window (%d) --stagnation-rel (%g)\n"
+                "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
+                "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
+                "           --b-cold-initial (%g) --refine-max-steps (%d)\n",
+                o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, p.num_waypoints,
+                p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
+                p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
+                p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,
+                s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, w.lambda_sw, w.w_slope,
+                w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,
+                w.b_cold_initial, w.refine_max_steps);
+  return buf;
 }
 
 }  // namespace switchopt

@@ -3,6 +3,8 @@
 // by `switchopt help trial`.
 #pragma once
 
+#include <string>
+
 #include "planner/trial_options.h"
 #include "tools/flags.h"
 
@@ -11,6 +13,6 @@ namespace switchopt {
 // Reads the solver/problem/SwitchOpt flags into `options` (scene, object, method, seed are not read here).
 void ReadTrialTuningFlags(Flags& flags, TrialOptions* options);
 // One line per flag, for help texts.
-const char* TrialTuningFlagsHelp();
+std::string TrialTuningFlagsHelp();
 
 }  // namespace switchopt
