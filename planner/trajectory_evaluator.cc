@@ -4,13 +4,23 @@
 #include <stdexcept>
 
 namespace switchopt {
+namespace {
+
+// Before the standoff the gripper keeps the environment clearance from the target too.
+CollisionMargins ApproachMargins(CollisionMargins m) {
+  m.gripper_target_m = m.gripper_environment_m;
+  return m;
+}
+
+}  // namespace
 
 TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOptions& options,
                                          const std::string& target_object)
     : world_(world),
       options_(options),
       kin_(world),
-      query_(world, options.margins, target_object),
+      approach_query_(world, ApproachMargins(options.margins), target_object),
+      grasp_query_(world, options.margins, target_object),
       grasp_site_(world.FrameSite(kGraspFrame)),
       cache_(options.num_waypoints),
       midpoint_cache_(options.num_waypoints - 1) {
@@ -19,19 +29,24 @@ TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOption
 }
 
 const WaypointState& TrajectoryEvaluator::Waypoint(int i, const JointVector& q, bool with_gradients) {
-  return Cached(&cache_.at(i), q, with_gradients);
+  return Cached(&cache_.at(i), q, with_gradients, QueryFor(i));
 }
 
 const WaypointState& TrajectoryEvaluator::Midpoint(int i, const JointVector& q_mid, bool with_gradients) {
-  return Cached(&midpoint_cache_.at(i), q_mid, with_gradients);
+  return Cached(&midpoint_cache_.at(i), q_mid, with_gradients, QueryFor(i));
 }
 
-const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const JointVector& q, bool with_gradients) {
+const CollisionQuery& TrajectoryEvaluator::QueryFor(int waypoint) const {
+  return waypoint >= options_.standoff_waypoint() ? grasp_query_ : approach_query_;
+}
+
+const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const JointVector& q, bool with_gradients,
+                                                 const CollisionQuery& query) {
   WaypointState& s = *state;
   if (s.valid && s.q == q) {
     if (s.with_gradients || !with_gradients) return s;
     kin_.SetConfiguration(q);  // same pairs: only their gradients are missing
-    query_.AddGradients(kin_, &s.contacts);
+    query.AddGradients(kin_, &s.contacts);
     s.with_gradients = true;
     return s;
   }
@@ -39,7 +54,7 @@ const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const Joi
   s.q = q;
   s.T_world_grasp = kin_.FramePose(grasp_site_);
   s.jacobian = kin_.Jacobian(grasp_site_);
-  query_.Query(kin_, with_gradients, &s.contacts);
+  query.Query(kin_, with_gradients, &s.contacts);
   s.with_gradients = with_gradients;
   s.valid = true;
   return s;

@@ -5,6 +5,9 @@
 // Constraints g(x): collision clearance at every waypoint (the paper's discrete constraints) and, a project
 // addition, at the midpoint of every segment, so that the optimizer cannot hop through the 4 cm table top
 // between two waypoints (it did, on scene 10, before midpoints were constrained).
+// The small gripper-target clearance (grasping means nearly touching) applies from the standoff waypoint
+// on; before it the target is an obstacle like any other (gripper-environment clearance), so the approach
+// does not graze it on the way.
 //
 // Owns a Kinematics (one mjData): one evaluator per thread.
 #pragma once
@@ -55,15 +58,19 @@ class TrajectoryEvaluator {
   const ProblemOptions& options() const { return options_; }
   const World& world() const { return world_; }
   Kinematics& kinematics() { return kin_; }
-  const CollisionQuery& collision_query() const { return query_; }
+  // The query with the grasp clearance for the target (what the path check uses).
+  const CollisionQuery& collision_query() const { return grasp_query_; }
 
  private:
   const World& world_;
   ProblemOptions options_;
   Kinematics kin_;
-  CollisionQuery query_;
+  CollisionQuery approach_query_;  // target treated as environment
+  CollisionQuery grasp_query_;     // target with the grasp clearance
   int grasp_site_;
-  const WaypointState& Cached(WaypointState* s, const JointVector& q, bool with_gradients);
+  const WaypointState& Cached(WaypointState* s, const JointVector& q, bool with_gradients, const CollisionQuery& query);
+  // Waypoint index (midpoints count as their first waypoint) at which the grasp clearance starts.
+  const CollisionQuery& QueryFor(int waypoint) const;
 
   std::vector<WaypointState> cache_, midpoint_cache_;
 };

@@ -239,6 +239,7 @@ TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
   ASSERT_EQ(report.code, 0) << report.err;
   const std::string csv = ReadText(dir + "/table.csv");
   const std::string md = ReadText(dir + "/table.md");
+  EXPECT_NE(md.find("Tuning flags: `--grasps 20 --max-steps 40 --n-it 30`"), std::string::npos) << md;
   for (const std::string& m : MethodNames()) {
     EXPECT_NE(csv.find("\nall," + m + ",4,0,"), std::string::npos) << m << "\n" << csv;
     EXPECT_NE(csv.find("\nscene:10/object:035_power_drill," + m + ",2,0,"), std::string::npos) << m;

@@ -203,6 +203,7 @@ ReportInput ReadReportInput(const std::string& results_path) {
       return;
     }
     in.trials.push_back(SummaryFromJson(line));
+    in.tunings.insert(line.value("tuning", ""));
   });
   return in;
 }
@@ -218,20 +219,23 @@ std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>
          "are counted in the last column and excluded from every statistic, the success rate included (the paper's "
          "grasp sets always had a feasible grasp; table.csv's success_rate_all counts them as failures). Success: "
          "best merit ≤ threshold and collision-free.\n\n";
+  for (const std::string& t : input.tunings) out << "Tuning flags: `" << (t.empty() ? "(defaults)" : t) << "`\n\n";
+  if (input.tunings.size() > 1) out << "**Warning:** the results come from " << input.tunings.size() << " different tuning flag sets.\n\n";
   const std::vector<std::string> mismatches = InitialTargetMismatches(input.trials);
   if (!mismatches.empty())
     out << "**Warning:** " << mismatches.size() << " (scene, object, seed) groups whose methods started from different "
         << "initial targets, e.g. " << mismatches.front() << ".\n\n";
   out << "## All scenes and objects\n\n" << MarkdownTable(rows, "all");
-  for (const char* level : {"scene", "object"}) {
-    out << (std::string(level) == "scene" ? "## Per scene\n\n" : "## Per object\n\n");
-    std::set<std::string> done;
-    for (const MethodRow& r : rows) {
-      const bool is_object = r.group.find("/object:") != std::string::npos;
-      if (r.group == "all" || is_object != (std::string(level) == "object") || !done.insert(r.group).second) continue;
-      out << "### " << GroupTitle(r.group) << "\n\n" << MarkdownTable(rows, r.group);
-    }
+  std::vector<std::string> scene_groups, object_groups;  // in row order, each once
+  for (const MethodRow& r : rows) {
+    if (r.group == "all") continue;
+    auto& groups = r.group.find("/object:") == std::string::npos ? scene_groups : object_groups;
+    if (groups.empty() || groups.back() != r.group) groups.push_back(r.group);
   }
+  out << "## Per scene\n\n";
+  for (const std::string& g : scene_groups) out << "### " << GroupTitle(g) << "\n\n" << MarkdownTable(rows, g);
+  out << "## Per object\n\n";
+  for (const std::string& g : object_groups) out << "### " << GroupTitle(g) << "\n\n" << MarkdownTable(rows, g);
   return out.str();
 }
 

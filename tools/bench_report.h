@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct ReportInput {
   std::vector<TrialSummary> trials;
   int skipped_lines = 0;  // torn or malformed lines of results.jsonl
   int duplicates = 0;     // later lines for an already-read key (ignored)
+  std::set<std::string> tunings;  // the "tuning" flags of the lines; more than one means mixed experiments
 };
 // Reads DIR/results.jsonl, keeping the first line of each key.
 ReportInput ReadReportInput(const std::string& results_path);

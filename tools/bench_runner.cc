@@ -33,10 +33,14 @@ class Progress {
   explicit Progress(size_t total) : total_(total), start_(Clock::now()) {}
   void Done(const BenchTrial& t, const nlohmann::json& line, double seconds) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::string error = line.value("error", "");
+    if (!line.value("error", "").empty()) {
+      std::fprintf(stderr, "[%zu/%zu] %s NO-REACHABLE-GRASP (recorded) (%.1f s, elapsed %.0f s)\n", ++done_, total_,
+                   t.Key().c_str(), seconds, SecondsSince(start_));
+      return;
+    }
     std::fprintf(stderr, "[%zu/%zu] %s %s best_merit %.5g finish %.0f ms (%.1f s, elapsed %.0f s)\n", ++done_, total_,
-                 t.Key().c_str(), !error.empty() ? "NO-REACHABLE-GRASP" : line.value("success", false) ? "SUCCESS" : "FAILURE",
-                 line.value("best_merit", 0.0), line.value("time_to_finish_ms", 0.0), seconds, SecondsSince(start_));
+                 t.Key().c_str(), line.value("success", false) ? "SUCCESS" : "FAILURE", line.value("best_merit", 0.0),
+                 line.value("time_to_finish_ms", 0.0), seconds, SecondsSince(start_));
   }
   void Failed(const BenchTrial& t, const char* what) {
     std::lock_guard<std::mutex> lock(mutex_);

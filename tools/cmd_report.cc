@@ -65,6 +65,8 @@ int RunReport(Flags& flags) {
       throw std::runtime_error(std::to_string(short_cells.size()) + " (scene, object, method) cells have fewer than " +
                                std::to_string(min_trials) + " trials; no table written");
   }
+  if (input.tunings.size() > 1)
+    std::fprintf(stderr, "warning: %s mixes %zu tuning flag sets (see table.md)\n", ResultsPath(dir).c_str(), input.tunings.size());
   const std::vector<MethodRow> rows = Aggregate(input.trials);
   WriteText(dir + "/table.md", TableMarkdown(input, rows));
   WriteText(dir + "/table.csv", TableCsv(rows));
