@@ -29,14 +29,16 @@ bool HingeResidual::Evaluate(double const* const* parameters, double* residuals,
   return true;
 }
 
-bool MidpointHingeResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
-  const JointVector mid = 0.5 * (Eigen::Map<const JointVector>(parameters[0]) + Eigen::Map<const JointVector>(parameters[1]));
-  const double h = c_ - a_ * (mid - x0_mid_);
+bool SegmentHingeResidual::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  const JointVector dq = (1.0 - t_) * (Eigen::Map<const JointVector>(parameters[0]) - x0_i_) +
+                         t_ * (Eigen::Map<const JointVector>(parameters[1]) - x0_j_);
+  const double h = c_ - a_ * dq;
   residuals[0] = scale_ * std::max(0.0, h);
+  const double weight[2] = {1.0 - t_, t_};
   for (int k = 0; k < 2; ++k) {
     if (!jacobians || !jacobians[k]) continue;
     Eigen::Map<Eigen::Matrix<double, 1, kDof>> J(jacobians[k]);
-    if (h > 0) J = -0.5 * scale_ * a_;
+    if (h > 0) J = -weight[k] * scale_ * a_;
     else J.setZero();
   }
   return true;

@@ -39,17 +39,19 @@ class HingeResidual : public ceres::SizedCostFunction<1, kDof> {
   double scale_;
 };
 
-// The same hinge at the midpoint of segment (i, i+1): h = c - a ((x_i + x_{i+1}) / 2 - x0_mid).
-class MidpointHingeResidual : public ceres::SizedCostFunction<1, kDof, kDof> {
+// The same hinge at a point inside segment (i, i+1): h = c - a ((1 - t) (x_i - x0_i) + t (x_{i+1} - x0_{i+1})).
+class SegmentHingeResidual : public ceres::SizedCostFunction<1, kDof, kDof> {
  public:
-  MidpointHingeResidual(double c, const Eigen::Matrix<double, 1, kDof>& a, const JointVector& x0_mid, double scale)
-      : c_(c), a_(a), x0_mid_(x0_mid), scale_(scale) {}
+  SegmentHingeResidual(double c, const Eigen::Matrix<double, 1, kDof>& a, double t, const JointVector& x0_i,
+                       const JointVector& x0_j, double scale)
+      : c_(c), a_(a), t_(t), x0_i_(x0_i), x0_j_(x0_j), scale_(scale) {}
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   double c_;
   Eigen::Matrix<double, 1, kDof> a_;
-  JointVector x0_mid_;
+  double t_;
+  JointVector x0_i_, x0_j_;
   double scale_;
 };
 

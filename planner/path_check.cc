@@ -28,6 +28,8 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
         out.min_distance_m = std::min(out.min_distance_m, p.distance_m);
         if (p.distance_m < 0 && out.collision_free) {
           out.collision_free = false;
+          out.collision_segment = static_cast<int>(i);
+          out.collision_t = static_cast<double>(k) / n;
           out.first_collision = std::string(mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)) + "|" +
                                 mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b) + " at segment " + std::to_string(i);
         }

@@ -148,15 +148,18 @@ std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
           sub->x[i].data());
     }
   }
-  for (int i = 0; i + 1 < n; ++i) {
-    const JointVector mid = 0.5 * (x_[i] + x_[i + 1]);
-    for (const ContactPair& p : evaluator_.Midpoint(i, mid, /*with_gradients=*/true).contacts) {
+  const auto& samples = evaluator_.segment_samples();
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const int i = samples[k].segment;
+    const double t = samples[k].t;
+    const JointVector q = TrajectoryEvaluator::SampleConfiguration(x_, i, t);
+    for (const ContactPair& p : evaluator_.Sample(k, q, /*with_gradients=*/true).contacts) {
       const double c = p.safety_margin_m - p.distance_m, scale = std::sqrt(2.0 * penalty_);
-      if (i == 0) {  // q_0 is constant: the midpoint moves with x_1 at half speed
-        sub->problem.AddResidualBlock(new HingeResidual(c, 0.5 * p.gradient, x_[1], scale), nullptr, sub->x[1].data());
+      if (i == 0) {  // q_0 is constant: the sample moves with x_1 at rate t
+        sub->problem.AddResidualBlock(new HingeResidual(c, t * p.gradient, x_[1], scale), nullptr, sub->x[1].data());
       } else {
-        sub->problem.AddResidualBlock(new MidpointHingeResidual(c, p.gradient, mid, scale), nullptr, sub->x[i].data(),
-                                      sub->x[i + 1].data());
+        sub->problem.AddResidualBlock(new SegmentHingeResidual(c, p.gradient, t, x_[i], x_[i + 1], scale), nullptr,
+                                      sub->x[i].data(), sub->x[i + 1].data());
       }
     }
   }

@@ -22,8 +22,8 @@ TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOption
       approach_query_(world, ApproachMargins(options.margins), target_object),
       grasp_query_(world, options.margins, target_object),
       grasp_site_(world.FrameSite(kGraspFrame)),
-      cache_(options.num_waypoints),
-      midpoint_cache_(options.num_waypoints - 1) {
+      cache_(options.num_waypoints) {
+  for (int i = 0; i + 1 < options.num_waypoints; ++i) AddSegmentSample(i, 0.5);
   if (std::abs(world.query_distance_m() - options.query_distance_m) > 1e-12)
     throw std::invalid_argument("TrajectoryEvaluator: the World's query distance differs from the problem's");
 }
@@ -32,8 +32,15 @@ const WaypointState& TrajectoryEvaluator::Waypoint(int i, const JointVector& q, 
   return Cached(&cache_.at(i), q, with_gradients, QueryFor(i));
 }
 
-const WaypointState& TrajectoryEvaluator::Midpoint(int i, const JointVector& q_mid, bool with_gradients) {
-  return Cached(&midpoint_cache_.at(i), q_mid, with_gradients, QueryFor(i));
+void TrajectoryEvaluator::AddSegmentSample(int segment, double t) {
+  if (segment < 0 || segment + 1 >= options_.num_waypoints || !(t > 0.0 && t < 1.0))
+    throw std::invalid_argument("segment sample outside the trajectory");
+  samples_.push_back({segment, t, WaypointState{}});
+}
+
+const WaypointState& TrajectoryEvaluator::Sample(size_t k, const JointVector& q_sample, bool with_gradients) {
+  SegmentSample& s = samples_.at(k);
+  return Cached(&s.state, q_sample, with_gradients, QueryFor(s.segment));
 }
 
 const CollisionQuery& TrajectoryEvaluator::QueryFor(int waypoint) const {
@@ -95,7 +102,8 @@ MeritTerms TrajectoryEvaluator::Evaluate(const Trajectory& x, const GraspTarget&
     }
   };
   for (int i = 0; i < options_.num_waypoints; ++i) add(Waypoint(i, x[i], false));
-  for (int i = 0; i + 1 < options_.num_waypoints; ++i) add(Midpoint(i, 0.5 * (x[i] + x[i + 1]), false));
+  for (size_t k = 0; k < samples_.size(); ++k)
+    add(Sample(k, SampleConfiguration(x, samples_[k].segment, samples_[k].t), false));
   t.violation_l2 = std::sqrt(sum_sq);
   return t;
 }

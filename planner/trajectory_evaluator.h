@@ -3,8 +3,10 @@
 // did not change since the last call is not recomputed (so a SwitchOpt candidate pays only for its tail).
 //
 // Constraints g(x): collision clearance at every waypoint (the paper's discrete constraints) and, a project
-// addition, at the midpoint of every segment, so that the optimizer cannot hop through the 4 cm table top
-// between two waypoints (it did, on scene 10, before midpoints were constrained).
+// addition, at samples inside the segments: the midpoint of every segment, so that the optimizer cannot
+// hop through the 4 cm table top between two waypoints (it did, on scene 10, before midpoints were
+// constrained), plus any sample AddSegmentSample adds (the trial adds the points where the final path
+// check found a collision, and optimizes on).
 // The small gripper-target clearance (grasping means nearly touching) applies from the standoff waypoint
 // on; before it the target is an obstacle like any other (gripper-environment clearance), so the approach
 // does not graze it on the way.
@@ -49,8 +51,19 @@ class TrajectoryEvaluator {
 
   // Kinematics and contacts of waypoint i at q (cached per index by exact q, and by gradient need).
   const WaypointState& Waypoint(int i, const JointVector& q, bool with_gradients);
-  // Contacts at the midpoint of segment (i, i+1), i.e. at (q_i + q_{i+1}) / 2 (cached like waypoints).
-  const WaypointState& Midpoint(int i, const JointVector& q_mid, bool with_gradients);
+  // A constrained configuration inside segment (i, i+1): q = (1 - t) q_i + t q_{i+1}, 0 < t < 1.
+  struct SegmentSample {
+    int segment;
+    double t;
+    WaypointState state;  // cached like waypoints
+  };
+  void AddSegmentSample(int segment, double t);
+  const std::vector<SegmentSample>& segment_samples() const { return samples_; }
+  // Contacts of sample k at the configuration q_sample (cached by configuration).
+  const WaypointState& Sample(size_t k, const JointVector& q_sample, bool with_gradients);
+  static JointVector SampleConfiguration(const Trajectory& x, int segment, double t) {
+    return (1.0 - t) * x[segment] + t * x[segment + 1];
+  }
   MeritTerms Evaluate(const Trajectory& x, const GraspTarget& target);
   // Costs only (no collision queries), for callers that know the distances already.
   CostBreakdown Costs(const Trajectory& x, const GraspTarget& target);
@@ -69,10 +82,11 @@ class TrajectoryEvaluator {
   CollisionQuery grasp_query_;     // target with the grasp clearance
   int grasp_site_;
   const WaypointState& Cached(WaypointState* s, const JointVector& q, bool with_gradients, const CollisionQuery& query);
-  // Waypoint index (midpoints count as their first waypoint) at which the grasp clearance starts.
+  // Which clearance waypoint i (or a sample of segment i) gets: grasp clearance from the standoff on.
   const CollisionQuery& QueryFor(int waypoint) const;
 
-  std::vector<WaypointState> cache_, midpoint_cache_;
+  std::vector<WaypointState> cache_;
+  std::vector<SegmentSample> samples_;
 };
 
 }  // namespace switchopt

@@ -30,6 +30,21 @@ void PutInitialTargetFirst(IkCache& ik, const TrialOptions& o, std::vector<int>*
                          " (" + std::to_string(order->size()) + " candidates failed IK)");
 }
 
+// Path repair: see TrialOptions::repair_rounds. Returns the number of rounds used.
+int RepairPath(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver) {
+  int rounds = 0;
+  for (; rounds < o.repair_rounds; ++rounds) {
+    const Snapshot best = rec.best();
+    const PathCheck check = CheckPath(solver.evaluator(), best.x);
+    if (check.collision_free) break;
+    solver.evaluator().AddSegmentSample(check.collision_segment, std::clamp(check.collision_t, 0.01, 0.99));
+    solver.Init(best.target, best.x);
+    rec.ResetBest(solver);  // the old best violates the new constraint: judge on the repaired problem
+    solver.SolveUntilStagnation([&](const StepResult& s) { rec.OnStep(s, solver); });
+  }
+  return rounds;
+}
+
 void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, TrialResult* r) {
   const Snapshot& best = rec.best();
   r->best_merit = best.terms.merit();
@@ -78,6 +93,8 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
   r.initial_target = grasps.grasps[order.front()].index;
   r.initial_trajectory = ctx.Seed(order.front());
   r.termination = MakeStrategy(options.method)->Run(ctx);
+  if (const int rounds = RepairPath(options, recorder, solver); rounds > 0)
+    r.termination += "+repair" + std::to_string(rounds);
   r.time_to_finish_ms = recorder.ElapsedMs();
   r.reachable_checked = ik.computed();
   r.decision_points = ctx.decision_points;

@@ -16,6 +16,11 @@ void TrialRecorder::ConsiderCurrent(const SqpSolver& solver) {
   }
 }
 
+void TrialRecorder::ResetBest(const SqpSolver& solver) {
+  has_best_ = false;
+  ConsiderCurrent(solver);
+}
+
 void TrialRecorder::OnStep(const StepResult& step, const SqpSolver& solver) {
   ++iteration_;
   history_.push_back({iteration_, ElapsedMs(), step.merit, step.cost, step.violation, solver.target().index});

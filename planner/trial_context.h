@@ -28,6 +28,8 @@ class TrialRecorder {
   std::vector<SwitchRecord>& switches() { return switches_; }
   // Considers the solver's current state as a best candidate (e.g. right after Init).
   void ConsiderCurrent(const SqpSolver& solver);
+  // Makes the solver's current state the best, whatever its merit (the problem itself changed).
+  void ResetBest(const SqpSolver& solver);
 
  private:
   std::chrono::steady_clock::time_point start_;
