@@ -36,6 +36,13 @@ JointVector StartConfiguration() {
   return q;
 }
 
+JointVector OfferConfiguration() {
+  JointVector q = StartConfiguration();
+  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
+  for (int k = 0; k < 7; ++k) q[1 + k] = offer[k];
+  return q;
+}
+
 }  // namespace switchopt
 
 namespace switchopt {

@@ -27,6 +27,9 @@ inline const char* kGraspFrame = "gripper_right_grasping_frame";
 const std::map<std::string, double>& StartJointPositions();
 // The start configuration restricted to the planning group.
 JointVector StartConfiguration();
+// PAL play_motion `offer` (torso 0.15, arm extended forward at about 0.88 m), fingers closed: a reference
+// pose with the gripper over the table front (tests, benchmarks).
+JointVector OfferConfiguration();
 
 }  // namespace switchopt
 

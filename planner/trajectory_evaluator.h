@@ -23,9 +23,9 @@
 namespace switchopt {
 
 struct WaypointState {
-  JointVector q;
+  JointVector q = JointVector::Zero();
   Pose T_world_grasp;
-  FrameJacobian jacobian;
+  FrameJacobian jacobian = FrameJacobian::Zero();
   std::vector<ContactPair> contacts;  // pairs within the query distance
   bool with_gradients = false;
   bool valid = false;

@@ -36,10 +36,7 @@ JointVector DlsStep(Kinematics& kin, int site, const Eigen::Vector3d& p, const E
                     const JointVector& q, const World& world) {
   kin.SetConfiguration(q);
   const Pose T = kin.FramePose(site);
-  Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = p - T.position;
-  const Eigen::AngleAxisd rot(R * T.rotation.toRotationMatrix().transpose());
-  e.tail<3>() = rot.angle() * rot.axis();
+  const Eigen::Matrix<double, 6, 1> e = PoseErrorTwist(T, p, R);
   Eigen::Matrix<double, 6, kArmDof> J = kin.Jacobian(site).leftCols<kArmDof>();
   const JointVector lo = world.lower_limits(), hi = world.upper_limits();
   JointVector out = q;

@@ -15,6 +15,11 @@ namespace switchopt {
 // joint unit), both in the world frame. Columns in PlanningJointNames order.
 using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
 
+// The small motion (world frame) that takes pose T to (p_target, R_target): linear part p_target - p (m),
+// angular part the rotation vector of R_target R^T (rad). What damped-least-squares IK steps reduce.
+Eigen::Matrix<double, 6, 1> PoseErrorTwist(const Pose& T, const Eigen::Vector3d& p_target,
+                                           const Eigen::Matrix3d& R_target);
+
 class Kinematics {
  public:
   explicit Kinematics(const World& world);

@@ -35,13 +35,6 @@ double CapsuleBoxDistance(const mjModel* m, const mjData* d, int capsule, int bo
   return f(0.5 * (lo + hi)) - m->geom_size[3 * capsule];
 }
 
-JointVector OfferPose() {
-  JointVector q = StartConfiguration();
-  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
-  for (int i = 0; i < 7; ++i) q[1 + i] = offer[i];
-  return q;
-}
-
 class CollisionQueryTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -61,7 +54,7 @@ class CollisionQueryTest : public ::testing::Test {
 TEST_F(CollisionQueryTest, CapsuleBoxDistancesAreExact) {
   Kinematics kin(*world_);
   CollisionQuery query(*world_, CollisionMargins{}, "target");
-  kin.SetConfiguration(OfferPose());
+  kin.SetConfiguration(OfferConfiguration());
   const mjModel* m = world_->model();
   int checked = 0;
   for (const ContactPair& p : query.Query(kin)) {
@@ -87,7 +80,7 @@ TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
   std::mt19937 rng(3);
   int checked = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    JointVector q = OfferPose();
+    JointVector q = OfferConfiguration();
     for (int i = 0; i < kArmDof; ++i) q[i] += std::normal_distribution<double>(0.0, 0.15)(rng);
     q = q.cwiseMax(world_->lower_limits()).cwiseMin(world_->upper_limits());
     kin.SetConfiguration(q);
@@ -149,7 +142,7 @@ TEST_F(CollisionQueryTest, GripperAgainstTargetGetsTheGraspMargin) {
   CollisionMargins margins;
   margins.gripper_target_m = 0.001;
   CollisionQuery query(*world_, margins, "target");
-  JointVector q = OfferPose();
+  JointVector q = OfferConfiguration();
   kin.SetConfiguration(q);
   const int target = world_->ObjectBody("target");
   bool seen = false;

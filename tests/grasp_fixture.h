@@ -31,10 +31,7 @@ inline JointVector SolveIk(const World& world, const Eigen::Vector3d& p, const E
   for (int it = 0; it < 200; ++it) {
     kin.SetConfiguration(q);
     const Pose T = kin.FramePose(site);
-    Eigen::Matrix<double, 6, 1> e;
-    e.head<3>() = p - T.position;
-    const Eigen::AngleAxisd rot(R * T.rotation.toRotationMatrix().transpose());
-    e.tail<3>() = rot.angle() * rot.axis();
+    const Eigen::Matrix<double, 6, 1> e = PoseErrorTwist(T, p, R);
     if (e.head<3>().norm() < 1e-5 && e.tail<3>().norm() < 1e-4) return q;
     const Eigen::Matrix<double, 6, kArmDof> J = kin.Jacobian(site).leftCols<kArmDof>();
     const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();

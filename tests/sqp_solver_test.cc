@@ -10,13 +10,6 @@
 namespace switchopt {
 namespace {
 
-JointVector Offer() {
-  JointVector q = StartConfiguration();
-  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
-  for (int i = 0; i < 7; ++i) q[1 + i] = offer[i];
-  return q;
-}
-
 Pose BackOff(const Pose& T, double d) {
   Pose s = T;
   s.position = T.position - d * (T.rotation * Eigen::Vector3d::UnitX());
@@ -34,14 +27,14 @@ class SqpSolverTest : public ::testing::Test {
     world_ = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("sqp", bodies, 3.0));
     world_->SetQueryDistance(problem_.query_distance_m);
     Kinematics kin(*world_);
-    kin.SetConfiguration(Offer());
+    kin.SetConfiguration(OfferConfiguration());
     target_.index = 0;
     target_.T_world_grasp = kin.FramePose(world_->FrameSite(kGraspFrame));
     target_.T_world_standoff = BackOff(target_.T_world_grasp, problem_.standoff_m);
     target_.opening_m = 0.0;
     // Seed: straight joint interpolation start -> goal (the standoff waypoint is wherever it falls).
-    JointVector mid = StartConfiguration() + (Offer() - StartConfiguration()) * 0.8;
-    seed_ = InterpolateSeed(problem_, StartConfiguration(), mid, Offer(), 0.0);
+    JointVector mid = StartConfiguration() + (OfferConfiguration() - StartConfiguration()) * 0.8;
+    seed_ = InterpolateSeed(problem_, StartConfiguration(), mid, OfferConfiguration(), 0.0);
   }
   ProblemOptions problem_;
   SqpOptions sqp_;
@@ -89,7 +82,7 @@ TEST_F(SqpSolverTest, Deterministic) {
 TEST_F(SqpSolverTest, PoseResidualJacobianMatchesFiniteDifferences) {
   Kinematics kin(*world_);
   const int site = world_->FrameSite(kGraspFrame);
-  const JointVector q = Offer();
+  const JointVector q = OfferConfiguration();
   kin.SetConfiguration(q);
   const PoseResidualJacobian J = ComputePoseResidualJacobian(kin.FramePose(site), kin.Jacobian(site));
   for (int c = 0; c < kDof; ++c) {

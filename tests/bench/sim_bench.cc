@@ -12,18 +12,11 @@ World& Scene10(double query_distance_m) {
   return *world;
 }
 
-JointVector Offer() {
-  JointVector q = StartConfiguration();
-  const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
-  for (int i = 0; i < 7; ++i) q[1 + i] = offer[i];
-  return q;
-}
-
 void BM_FkAndJacobian(benchmark::State& state) {
   World& world = Scene10(0.05);
   Kinematics kin(world);
   const int site = world.FrameSite(kGraspFrame);
-  JointVector q = Offer();
+  JointVector q = OfferConfiguration();
   for (auto _ : state) {
     q[1] += 1e-9;  // a new configuration every time: no caching anywhere
     kin.SetConfiguration(q);
@@ -38,7 +31,7 @@ void BM_CollisionQuery(benchmark::State& state) {
   World& world = Scene10(state.range(0) / 1000.0);
   Kinematics kin(world);
   CollisionQuery query(world, CollisionMargins{}, "035_power_drill");
-  kin.SetConfiguration(state.range(1) ? Offer() : StartConfiguration());
+  kin.SetConfiguration(state.range(1) ? OfferConfiguration() : StartConfiguration());
   std::vector<ContactPair> pairs;
   for (auto _ : state) {
     query.Query(kin, /*with_gradients=*/true, &pairs);
