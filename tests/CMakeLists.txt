@@ -1,55 +1,48 @@
 include(GoogleTest)
 
-# One test binary per library; each links only what it tests.
-function(switchopt_test name)
+# One test binary per library; each links only what it tests. Tests that run the switchopt binary end to
+# end carry the label "e2e" (the sanitizer build in .ci/run leaves them out).
+function(switchopt_test name libs)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ${SWITCHOPT_TEST_LIBS} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(SWITCHOPT_TEST_LIBS switchopt_sim)
-switchopt_test(models_test models_test.cc)
-switchopt_test(kinematics_test kinematics_test.cc)
-switchopt_test(collision_query_test collision_query_test.cc)
-switchopt_test(executor_test executor_test.cc)
+function(switchopt_cli_test name libs)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
+  add_dependencies(${name} switchopt)
+  target_compile_definitions(${name} PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+endfunction()
 
-set(SWITCHOPT_TEST_LIBS switchopt_render)
-switchopt_test(render_test render_test.cc)
-switchopt_test(trial_figures_test trial_figures_test.cc)
+# models/, sim/, scenes/
+switchopt_test(models_test switchopt_sim models_test.cc)
+switchopt_test(kinematics_test switchopt_sim kinematics_test.cc)
+switchopt_test(collision_query_test switchopt_sim collision_query_test.cc)
+switchopt_test(executor_test switchopt_sim executor_test.cc)
+switchopt_test(scenes_test mujoco::mujoco scenes_test.cc)
 
-set(SWITCHOPT_TEST_LIBS mujoco::mujoco)
-switchopt_test(scenes_test scenes_test.cc)
+# render/
+switchopt_test(render_test switchopt_render render_test.cc)
+switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 
-set(SWITCHOPT_TEST_LIBS switchopt_planner)
-switchopt_test(sqp_solver_test sqp_solver_test.cc)
+# planner/: grasps and IK, the optimizer, SwitchOpt and trials
+switchopt_test(ik_test switchopt_grasp ik_test.cc)
+switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
+switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
+switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 
-# --- grasp candidates, grasp files, grasp IK (issue 3).
-set(SWITCHOPT_TEST_LIBS switchopt_grasp)
-switchopt_test(grasp_test grasp_test.cc)
-switchopt_test(ik_test ik_test.cc)
-add_dependencies(grasp_test switchopt)  # the CLI tests run the binary
-target_compile_definitions(grasp_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
+# tools/: the command line, bench and report
+switchopt_cli_test(cli_test "" cli_test.cc)
+switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
+
+# Benchmarks (Google Benchmark): they report what they measure; run by hand, never by ctest.
 find_package(benchmark CONFIG REQUIRED)
-add_executable(grasp_bench bench/grasp_bench.cc)
-target_link_libraries(grasp_bench PRIVATE switchopt_grasp benchmark::benchmark_main)
-
-set(SWITCHOPT_TEST_LIBS switchopt_planner)
-switchopt_test(switchopt_test switchopt_test.cc)
-
-add_executable(cli_test cli_test.cc)
-target_link_libraries(cli_test PRIVATE GTest::gtest_main)
-target_compile_definitions(cli_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
-add_dependencies(cli_test switchopt)
-gtest_discover_tests(cli_test)
-
-# --- benchmark harness: bench, report (issue: Table I / Fig. 2).
-set(SWITCHOPT_TEST_LIBS switchopt_cli)
-switchopt_test(bench_test bench_test.cc)
-add_dependencies(bench_test switchopt)  # the CLI tests run the binary
-target_compile_definitions(bench_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
-
-# --- benchmarks (Google Benchmark): they report what they measure; run by hand, not by ctest.
-add_executable(sim_bench bench/sim_bench.cc)
-target_link_libraries(sim_bench PRIVATE switchopt_sim benchmark::benchmark_main)
-add_executable(planner_bench bench/planner_bench.cc)
-target_link_libraries(planner_bench PRIVATE switchopt_planner benchmark::benchmark_main)
+foreach(bench sim_bench:switchopt_sim grasp_bench:switchopt_grasp planner_bench:switchopt_planner)
+  string(REPLACE ":" ";" parts ${bench})
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  add_executable(${name} bench/${name}.cc)
+  target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark_main)
+endforeach()
