@@ -20,19 +20,21 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
     const double joint = (x[i + 1] - x[i]).cwiseAbs().maxCoeff();
     const int n = std::max({1, static_cast<int>(std::ceil(joint / options.max_joint_step_rad)),
                             static_cast<int>(std::ceil(cart / options.max_cartesian_step_m))});
+    bool segment_collides = false;
     for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
-      kin.SetConfiguration(x[i] + (static_cast<double>(k) / n) * (x[i + 1] - x[i]));
+      const double t = static_cast<double>(k) / n;
+      kin.SetConfiguration(x[i] + t * (x[i + 1] - x[i]));
       evaluator.collision_query().Query(kin, false, &pairs);
       ++out.samples;
       for (const ContactPair& p : pairs) {
         out.min_distance_m = std::min(out.min_distance_m, p.distance_m);
-        if (p.distance_m < 0 && out.collision_free) {
-          out.collision_free = false;
-          out.collision_segment = static_cast<int>(i);
-          out.collision_t = static_cast<double>(k) / n;
+        if (p.distance_m >= 0 || segment_collides) continue;
+        segment_collides = true;
+        out.collisions.push_back({static_cast<int>(i), t});
+        if (out.collision_free)
           out.first_collision = std::string(mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)) + "|" +
                                 mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b) + " at segment " + std::to_string(i);
-        }
+        out.collision_free = false;
       }
     }
   }

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/trajectory_evaluator.h"
 
@@ -19,8 +21,8 @@ struct PathCheck {
   double min_distance_m = 0;      // smallest pair distance seen (the query distance when none was closer)
   int samples = 0;
   std::string first_collision;    // "geomA|geomB at segment i" when not collision-free
-  int collision_segment = -1;     // where the first collision is: segment i, fraction t in [0, 1]
-  double collision_t = 0;
+  // The first colliding sample of every colliding segment: (segment i, fraction t in [0, 1]).
+  std::vector<std::pair<int, double>> collisions;
 };
 
 // A sample collides when some robot-scene or robot-self pair penetrates (distance < 0). The target object

@@ -37,7 +37,8 @@ int RepairPath(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver) {
     const Snapshot best = rec.best();
     const PathCheck check = CheckPath(solver.evaluator(), best.x);
     if (check.collision_free) break;
-    solver.evaluator().AddSegmentSample(check.collision_segment, std::clamp(check.collision_t, 0.01, 0.99));
+    for (const auto& [segment, t] : check.collisions)  // t = 0 or 1 is a waypoint: constrained already
+      if (t > 0.0 && t < 1.0) solver.evaluator().AddSegmentSample(segment, t);
     solver.Init(best.target, best.x);
     rec.ResetBest(solver);  // the old best violates the new constraint: judge on the repaired problem
     solver.SolveUntilStagnation([&](const StepResult& s) { rec.OnStep(s, solver); });
