@@ -4,7 +4,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -60,12 +59,17 @@ std::string JoinNames(const std::vector<std::string>& names) {
 std::vector<int> AvailableScenes() {
   std::vector<int> ids;
   const std::filesystem::path dir = DataDirectory() + "/scenes";
-  const std::regex pattern("scene_([0-9]+)\\.xml");
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    std::smatch match;
+    // "scene_<digits>.xml"
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, match, pattern)) ids.push_back(std::stoi(match[1]));
+    const std::string prefix = "scene_", suffix = ".xml";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (digits.size() < 10 && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      ids.push_back(std::stoi(digits));
   }
   std::sort(ids.begin(), ids.end());
   return ids;
