@@ -34,7 +34,7 @@ def parse_args():
     p.add_argument("--quantiles", type=float, nargs=2, default=(0.1, 0.9), metavar=("LOW", "HIGH"))
     p.add_argument("--examples", default="", help="seeds of the two example trials, e.g. 3,17 (default: the "
                    "first two seeds with a switch)")
-    p.add_argument("--min-running", type=float, default=0.1,
+    p.add_argument("--min-running", type=float, default=0.5,
                    help="draw the band only where at least this fraction of the trials (and 2) still run")
     p.add_argument("--out", default="", help="output PNG (default DIR/merit_scene<S>_<object>.png)")
     return p.parse_args()
