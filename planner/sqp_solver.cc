@@ -120,17 +120,19 @@ std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
   const double sv = std::sqrt(2.0 * o.w_velocity);
   const Eigen::Matrix<double, kPoseRows, 1> wc_diag = PoseWeights(o.w_cartesian_pos, o.w_cartesian_rot);
   const auto wc = wc_diag.asDiagonal();
+  // Each waypoint's weighted pose-residual Jacobian serves both Cartesian terms it appears in.
+  std::vector<Block> A(n);
+  for (int i = 1; i < n; ++i) A[i] = wc * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian);
+  const Block I = sv * Block::Identity(kDof, kDof);
   for (int i = 1; i < n; ++i) {
-    const Block I = sv * Block::Identity(kDof, kDof);
     const Eigen::VectorXd r0v = sv * (x_[i] - x_[i - 1]);
     const Eigen::VectorXd r0c = wc * ComputePoseResidual(s[i]->T_world_grasp, s[i - 1]->T_world_grasp);
-    const Block Ai = wc * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian);
     if (i == 1) {  // q_0 is constant
       add(r0v, {I}, {1});
-      add(r0c, {Ai}, {1});
+      add(r0c, {A[1]}, {1});
     } else {
       add(r0v, {I, Block(-I)}, {i, i - 1});
-      add(r0c, {Ai, Block(-(wc * ComputePoseResidualJacobian(s[i - 1]->T_world_grasp, s[i - 1]->jacobian)))}, {i, i - 1});
+      add(r0c, {A[i], Block(-A[i - 1])}, {i, i - 1});
     }
   }
   auto add_pose = [&](int i, const Pose& T_target, double w_pos, double w_rot) {

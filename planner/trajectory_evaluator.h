@@ -39,7 +39,7 @@ struct CostBreakdown {
 struct MeritTerms {
   CostBreakdown cost;
   double violation_l2 = 0;     // ||g(x)||_2 over all waypoints and pairs (m)
-  double violation_l1 = 0;     // sum of violations (m): the SQP's exact penalty
+  double violation_l1 = 0;     // sum of violations (m), reported alongside the L2 norm
   double max_violation_m = 0;
   double min_distance_m = 1e9; // smallest reported pair distance (query distance if none closer)
   double merit() const { return cost.total() + violation_l2; }  // eq. 7
