@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "sim/primitive_distance.h"
+
 namespace switchopt {
 
 std::string CollisionMargins::Validate() const {
@@ -66,7 +68,55 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
     p.point_a = mid - 0.5 * c.dist * n;
     p.point_b = mid + 0.5 * c.dist * n;
   }
+  CorrectPrimitivePairs(d, out);
   if (with_gradients) AddGradients(kin, out);
+}
+
+namespace {
+
+bool IsRound(int type) { return type == mjGEOM_CAPSULE || type == mjGEOM_SPHERE; }
+bool IsBoxOrCylinder(int type) { return type == mjGEOM_BOX || type == mjGEOM_CYLINDER; }
+
+}  // namespace
+
+// MuJoCo's capsule-box distance saturates at -radius once the axis is inside the box, and its cylinder
+// distances are libccd estimates (primitive_distance.h): such pairs get the exact signed distance. Pairs
+// MuJoCo found are a superset of those truly within the query distance (its errors under-estimate), so a
+// pair the exact distance puts beyond the query distance is dropped.
+void CollisionQuery::CorrectPrimitivePairs(const mjData* d, std::vector<ContactPair>* pairs) const {
+  const mjModel* m = world_.model();
+  const double query_distance = world_.query_distance_m();
+  for (ContactPair& p : *pairs) {
+    const int ta = m->geom_type[p.geom_a], tb = m->geom_type[p.geom_b];
+    const bool round_a = IsRound(ta) && IsBoxOrCylinder(tb), round_b = IsRound(tb) && IsBoxOrCylinder(ta);
+    if (!round_a && !round_b) continue;
+    const int capsule = round_a ? p.geom_a : p.geom_b, solid_geom = round_a ? p.geom_b : p.geom_a;
+    // Separated capsule-box distances are exact in MuJoCo; only penetrating ones can be saturated.
+    if (m->geom_type[solid_geom] == mjGEOM_BOX && p.distance_m >= 0.0) continue;
+    const PrimitiveContact c = ExactContact(m, d, capsule, solid_geom);
+    p.distance_m = c.distance_m;
+    p.normal = round_a ? c.normal : Eigen::Vector3d(-c.normal);
+    p.point_a = round_a ? c.point_capsule : c.point_solid;
+    p.point_b = round_a ? c.point_solid : c.point_capsule;
+  }
+  pairs->erase(std::remove_if(pairs->begin(), pairs->end(),
+                              [&](const ContactPair& p) { return p.distance_m > query_distance; }),
+               pairs->end());
+}
+
+PrimitiveContact CollisionQuery::ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom) {
+  const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * capsule);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(d->geom_xmat + 9 * capsule);
+  const double* size = m->geom_size + 3 * capsule;
+  const double half_length = m->geom_type[capsule] == mjGEOM_CAPSULE ? size[1] : 0.0;
+  ConvexSolid s;
+  s.type = m->geom_type[solid_geom] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
+  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * solid_geom);
+  s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * solid_geom);
+  const double* ss = m->geom_size + 3 * solid_geom;
+  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(ss[0], ss[1], ss[2]) : Eigen::Vector3d(ss[0], ss[0], ss[1]);
+  const Eigen::Vector3d axis = Rc.col(2);
+  return CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], s);
 }
 
 void CollisionQuery::AddGradients(const Kinematics& kin, std::vector<ContactPair>* pairs) const {

@@ -4,7 +4,8 @@
 //
 // Sign convention: distance > 0 separated, < 0 penetrating (m). `normal` is the unit world-frame
 // direction from the robot geom (a) to the other geom (b); gradient = n^T (J_b(p_b) - J_a(p_a)).
-// Each geom pair is reported once, with the smallest distance over its contacts.
+// Each geom pair is reported once, with the smallest distance over its contacts. Capsule/sphere pairs with
+// boxes and cylinders carry exact signed distances (sim/primitive_distance.h), not MuJoCo 2.2.2's.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "sim/kinematics.h"
+#include "sim/primitive_distance.h"
 
 namespace switchopt {
 
@@ -58,6 +60,9 @@ class CollisionQuery {
 
  private:
   double SafetyMargin(int geom_a, int geom_b, bool self) const;
+  // Replaces MuJoCo's distances of capsule/sphere-box/cylinder pairs where they are wrong (see .cc).
+  void CorrectPrimitivePairs(const mjData* d, std::vector<ContactPair>* pairs) const;
+  static PrimitiveContact ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom);
 
   const World& world_;
   CollisionMargins margins_;

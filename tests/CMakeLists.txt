@@ -20,6 +20,7 @@ endfunction()
 switchopt_test(models_test switchopt_sim models_test.cc)
 switchopt_test(kinematics_test switchopt_sim kinematics_test.cc)
 switchopt_test(collision_query_test switchopt_sim collision_query_test.cc)
+switchopt_test(primitive_distance_test switchopt_sim primitive_distance_test.cc)
 switchopt_test(executor_test switchopt_sim executor_test.cc)
 switchopt_test(scenes_test mujoco::mujoco scenes_test.cc)
 

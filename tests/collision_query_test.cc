@@ -2,6 +2,7 @@
 // the start configuration free of collisions, per-pair margins.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "sim/collision_query.h"
@@ -74,6 +75,72 @@ const ContactPair* Find(const std::vector<ContactPair>& pairs, int a, int b) {
   return nullptr;
 }
 
+// A finger pushed 1.5 cm into a box and a capsule beside a cylinder: the query reports the exact signed
+// distances of primitive_distance.h (MuJoCo's would read -radius and a libccd estimate).
+TEST(CollisionQueryPrimitives, DeepBoxAndCylinderPairsAreExact) {
+  World probe(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq_probe", ""));
+  Kinematics probe_kin(probe);
+  probe_kin.SetConfiguration(OfferConfiguration());
+  const mjModel* pm = probe.model();
+  const int finger = mj_name2id(pm, mjOBJ_GEOM, "gripper_right_left_finger_a_capsule");
+  const int palm = mj_name2id(pm, mjOBJ_GEOM, "gripper_right_palm_low_capsule");
+  ASSERT_GE(finger, 0);
+  ASSERT_GE(palm, 0);
+  auto capsule_end = [&](int g, double side) -> Eigen::Vector3d {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(probe_kin.data()->geom_xmat + 9 * g);
+    return Eigen::Vector3d(probe_kin.data()->geom_xpos + 3 * g) + side * pm->geom_size[3 * g + 1] * R.col(2);
+  };
+  // A 4 cm cube whose top face is 1.5 cm above the finger's lower end, and a tilted cylinder above the palm
+  // (within the 0.3 m query distance, where libccd's estimates are off by centimetres).
+  const Eigen::Vector3d low = capsule_end(finger, -1.0).z() < capsule_end(finger, 1.0).z() ? capsule_end(finger, -1.0)
+                                                                                         : capsule_end(finger, 1.0);
+  const Eigen::Vector3d box_center = low + Eigen::Vector3d(0, 0, 0.015 - 0.02);
+  const Eigen::Vector3d palm_center(probe_kin.data()->geom_xpos + 3 * palm);
+  const Eigen::Vector3d cyl_center = palm_center + Eigen::Vector3d(0, 0, 0.25);
+  char bodies[600];
+  std::snprintf(bodies, sizeof bodies,
+                "<body name='block'><geom name='block/box' type='box' size='0.02 0.02 0.02' pos='%.9f %.9f %.9f'/></body>"
+                "<body name='can'><geom name='can/cyl' type='cylinder' size='0.03 0.05' pos='%.9f %.9f %.9f' "
+                "euler='0.4 0.3 0'/></body>",
+                box_center.x(), box_center.y(), box_center.z(), cyl_center.x(), cyl_center.y(), cyl_center.z());
+  World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq_prim", bodies, 3.0));
+  world.SetQueryDistance(0.3);
+  Kinematics kin(world);
+  kin.SetConfiguration(OfferConfiguration());
+  CollisionQuery query(world, CollisionMargins{}, "");
+  const mjModel* m = world.model();
+  const int world_finger = mj_name2id(m, mjOBJ_GEOM, "gripper_right_left_finger_a_capsule");
+  int deep = 0, cylinder = 0;
+  for (const ContactPair& p : query.Query(kin)) {
+    const int solid = p.geom_b;
+    if (m->geom_type[p.geom_a] != mjGEOM_CAPSULE || (m->geom_type[solid] != mjGEOM_BOX && m->geom_type[solid] != mjGEOM_CYLINDER))
+      continue;
+    if (std::string(mj_id2name(m, mjOBJ_GEOM, solid)).rfind("block/", 0) != 0 &&
+        std::string(mj_id2name(m, mjOBJ_GEOM, solid)).rfind("can/", 0) != 0)
+      continue;
+    ConvexSolid s;
+    s.type = m->geom_type[solid] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
+    s.center = Eigen::Vector3d(kin.data()->geom_xpos + 3 * solid);
+    s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(kin.data()->geom_xmat + 9 * solid);
+    const double* size = m->geom_size + 3 * solid;
+    s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(size[0], size[1], size[2]) : Eigen::Vector3d(size[0], size[0], size[1]);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(kin.data()->geom_xmat + 9 * p.geom_a);
+    const Eigen::Vector3d c(kin.data()->geom_xpos + 3 * p.geom_a), axis = m->geom_size[3 * p.geom_a + 1] * Rc.col(2);
+    double reference = 1e9;
+    Eigen::Vector3d n;
+    for (int k = 0; k <= 4000; ++k) reference = std::min(reference, PointSignedDistance(s, c - axis + k / 2000.0 * axis, &n));
+    reference -= m->geom_size[3 * p.geom_a];
+    EXPECT_NEAR(p.distance_m, reference, 1e-5) << mj_id2name(m, mjOBJ_GEOM, p.geom_a) << " vs " << mj_id2name(m, mjOBJ_GEOM, solid);
+    if (p.geom_a == world_finger && s.type == ConvexSolid::Type::kBox) {
+      EXPECT_NEAR(p.distance_m, -0.015 - 0.005, 1e-6);
+      ++deep;
+    }
+    if (s.type == ConvexSolid::Type::kCylinder) ++cylinder;
+  }
+  EXPECT_EQ(deep, 1);
+  EXPECT_GE(cylinder, 1);
+}
+
 TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
   Kinematics kin(*world_);
   CollisionQuery query(*world_, CollisionMargins{}, "target");
@@ -86,8 +153,9 @@ TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
     kin.SetConfiguration(q);
     const std::vector<ContactPair> pairs = query.Query(kin);
     for (const ContactPair& p : pairs) {
-      // Separated and shallow pairs: the regime the optimizer's linearization relies on. Deep penetrations
-      // are not exact signed distances in MuJoCo (a capsule segment inside a box reports -radius).
+      // Separated and shallow pairs: the regime the optimizer's linearization relies on. Once a capsule's
+      // axis is inside a box the signed distance is the minimum over the axis of a maximum over faces:
+      // piecewise linear, its minimum usually where two faces tie, so it has no derivative to compare.
       if (p.distance_m < -0.005 || p.distance_m <= -world_->model()->geom_size[3 * p.geom_a] + 1e-6) continue;
       for (int c = 0; c < kDof; ++c) {
         const double h = 1e-6;
