@@ -16,6 +16,7 @@ namespace {
 constexpr const char* kSceneVfsName = "scene.xml";
 constexpr const char* kMainVfsName = "robot_scene.xml";
 constexpr int kQueryStack = 250000;  // mjtNums (2 MB): ample for mj_kinematics, mj_comPos, mj_collision
+constexpr int kQueryJmax = 1;         // constraint rows: queries never build constraints
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -97,6 +98,10 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   // constraint solver (44 MB, zeroed by every mj_makeData). NewPhysicsModel restores it.
   physics_nstack_ = model_->nstack;
   model_->nstack = kQueryStack;
+  // mjData holds njmax x njmax constraint matrices (efc_AR and its column indices: 12 MB at njmax 1000),
+  // which made every mj_makeData of the query model cost ~36 ms. NewPhysicsModel restores njmax too.
+  physics_njmax_ = model_->njmax;
+  model_->njmax = kQueryJmax;
   // multiccd (several contacts per convex pair) keeps cylinders standing in physics; a distance query
   // needs only the closest contact of a pair, at a fraction of the cost.
   model_->opt.enableflags &= ~mjENBL_MULTICCD;
@@ -191,6 +196,7 @@ void World::SetQueryDistance(double distance_m) {
 mjModel* World::NewPhysicsModel() const {
   mjModel* m = mj_copyModel(nullptr, model_);
   m->nstack = physics_nstack_;
+  m->njmax = physics_njmax_;
   m->opt.enableflags |= mjENBL_MULTICCD;
   for (int g = 0; g < m->ngeom; ++g) {
     if (is_robot_geom_[g]) {

@@ -90,6 +90,7 @@ class World {
   double table_height_m_ = 0.0;
   double query_distance_m_ = 0.0;
   int physics_nstack_ = 0;
+  int physics_njmax_ = 0;
 };
 
 }  // namespace switchopt
