@@ -21,6 +21,11 @@ struct SwitchOptOptions {
   double b_cold_initial = -0.1;  // cold-start log-slope (per iteration) until the first w_slope steps measure it
   bool full_seed = false;        // ablation: rebuild candidates from the start, no head reuse
   int refine_max_steps = 100;    // final refinement (early stop on stagnation of the SqpOptions kind)
+  // End the loop before N_it once settled: the current target's SQP stagnated (SqpOptions' window and
+  // ratio), its merit is a success (<= TrialOptions::success_merit), and no decision switch is possible
+  // (M_stay - M_thresh <= the switching cost, which every candidate pays). Only an exploration draw could
+  // still change the target then; false runs the paper's fixed budget.
+  bool stop_when_settled = true;
   std::string Validate() const;
 };
 

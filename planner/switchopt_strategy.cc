@@ -1,5 +1,6 @@
 #include "planner/switchopt_strategy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -23,16 +24,20 @@ class SwitchOptRun {
   std::string Run() {
     current_ = ctx_.candidate_order.front();
     StartOn(current_, ctx_.Seed(current_));  // line 1-3
+    std::string termination = "budget";
     for (int t = 1; t <= o_.n_it; ++t) {
       Step();                                // lines 5-6
       if (cooldown_ > 0) {                   // lines 7-9
         --cooldown_;
         continue;
       }
-      ConsiderSwitch(t);                     // lines 10-20
+      if (!ConsiderSwitch(t)) {              // lines 10-20
+        termination = "settled";
+        break;
+      }
     }
     Refine();                                // line 21
-    return "budget";
+    return termination;
   }
 
  private:
@@ -62,36 +67,52 @@ class SwitchOptRun {
     }
   }
 
-  void ConsiderSwitch(int t) {
+  // SwitchOptOptions::stop_when_settled: the current target stopped improving with a successful merit.
+  bool CurrentTargetStagnated() const {
+    if (ctx_.solver.converged()) return true;
+    const int w = ctx_.options.sqp.stagnation_window;
+    if (static_cast<int>(merits_.size()) <= w) return false;
+    const double before = *std::min_element(merits_.begin(), merits_.end() - w);
+    const double now = std::min(before, *std::min_element(merits_.end() - w, merits_.end()));
+    return before - now < std::max(1e-7, ctx_.options.sqp.stagnation_rel * now);
+  }
+
+  // Returns false when the run has settled (see SwitchOptOptions::stop_when_settled).
+  bool ConsiderSwitch(int t) {
     const int s_t = ShrinkingTail(t, n_, o_.n_it, ctx_.options.problem.standoff_from_end);
     const int h = HorizonFromTail(s_t, o_);
     const double m_stay = PredictMerit(merits_.back(), LogMeritSlope(merits_, o_.w_slope), h);
+    const double switch_cost = o_.lambda_sw * static_cast<double>(s_t) / n_;
+    if (o_.stop_when_settled && m_stay - SwitchThreshold(m_stay, o_) <= switch_cost &&
+        ctx_.solver.merit() <= ctx_.options.success_merit && CurrentTargetStagnated())
+      return false;
     // Drawn at every decision point, so the exploration stream does not depend on the candidates' scores.
     const bool explore = std::uniform_real_distribution<double>(0.0, 1.0)(ctx_.rng) < o_.epsilon_explore;
     CandidateScoring scoring;
     scoring.first_free = o_.full_seed ? 1 : std::max(1, n_ - s_t);
     scoring.cold_factor = std::exp(b_cold_ * h);
-    scoring.switch_cost = o_.lambda_sw * static_cast<double>(s_t) / n_;
+    scoring.switch_cost = switch_cost;
     scoring.rho_tail = o_.rho_tail;
     scoring.rho_ik = o_.rho_ik;
     scoring.q_ik_current = ctx_.ik.Get(current_).q_grasp;
     // Without exploration only a candidate below M_stay - M_thresh matters, and none can be below the
     // switch cost: skip the evaluation when that is already out of reach.
     const double cutoff = explore ? std::numeric_limits<double>::infinity() : m_stay - SwitchThreshold(m_stay, o_);
-    if (!explore && cutoff <= scoring.switch_cost) return;
+    if (!explore && cutoff <= scoring.switch_cost) return true;
     const double t0 = ctx_.recorder.ElapsedMs();
     const int before = candidates_.exact_evaluations();
     const CandidateScore best = candidates_.Best(ctx_.solver.trajectory(), Alternatives(), scoring, cutoff);
     ctx_.candidate_eval_ms += ctx_.recorder.ElapsedMs() - t0;
     ctx_.candidate_evaluations += candidates_.exact_evaluations() - before;
     ++ctx_.decision_points;
-    if (!best.valid) return;
+    if (!best.valid) return true;
     const bool decision = DecisionSwitch(best.m_hat, m_stay, o_);
-    if (!decision && !explore) return;
+    if (!decision && !explore) return true;
     ctx_.recorder.OnSwitch(Index(current_), Index(best.candidate), decision ? "decision" : "exploration");
     current_ = best.candidate;
     StartOn(current_, best.x);  // new goal and standoff; the SQP re-initialized at the rebuilt trajectory
     cooldown_ = std::max(h, o_.w_slope);
+    return true;
   }
 
   // Every reachable candidate but the current one (IK on demand: all of them at the first look).

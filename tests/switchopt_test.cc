@@ -120,6 +120,25 @@ TEST_F(TrialTest, NoExplorationAblationNeverExplores) {
   }
 }
 
+// SwitchOptOptions::stop_when_settled: a run whose target converged to a successful merit, with no
+// decision switch possible, ends before N_it; without the rule, or when the merit cannot count as a
+// success, the run uses the whole budget.
+TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
+  TrialOptions o = Small("switchopt-noexplore", 0);
+  o.switchopt.n_it = 200;
+  const TrialResult settled = RunTrial(*world_, o);
+  ASSERT_TRUE(settled.success) << settled.termination;
+  EXPECT_EQ(settled.termination.rfind("settled", 0), 0u) << settled.termination;
+  EXPECT_LT(settled.iterations, o.switchopt.n_it);
+  o.switchopt.stop_when_settled = false;
+  const TrialResult budget = RunTrial(*world_, o);
+  EXPECT_EQ(budget.termination.rfind("budget", 0), 0u) << budget.termination;
+  EXPECT_GT(budget.iterations, o.switchopt.n_it);
+  o.switchopt.stop_when_settled = true;
+  o.success_merit = 1e-9;  // no merit counts as a success: nothing settles
+  EXPECT_EQ(RunTrial(*world_, o).termination.rfind("budget", 0), 0u);
+}
+
 TEST_F(TrialTest, StartIsExactAndLimitsHold) {
   const TrialResult r = RunTrial(*world_, Small("single", 0));
   ASSERT_FALSE(r.trajectory.empty());

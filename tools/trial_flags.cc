@@ -44,6 +44,7 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   w.rho_ik = f.Double("rho-ik", w.rho_ik, 0.0, 1e6);
   w.b_cold_initial = f.Double("b-cold-initial", w.b_cold_initial, -100.0, 0.0);
   w.refine_max_steps = static_cast<int>(f.Int("refine-max-steps", w.refine_max_steps, 0, 100000));
+  w.stop_when_settled = f.Int("stop-when-settled", w.stop_when_settled ? 1 : 0, 0, 1) == 1;
   if (const std::string e = o->Validate(); !e.empty()) throw UsageError(e);
 }
 
@@ -63,14 +64,14 @@ std::string TrialTuningFlagsHelp() {
                 "  SQP: --trust-box (%g) --penalty (%g) --max-steps (%d) --stagnation-window (%d) --stagnation-rel (%g)\n"
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
                 "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
-                "           --b-cold-initial (%g) --refine-max-steps (%d)\n",
+                "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n",
                 o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, p.num_waypoints,
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
                 p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,
                 s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, w.lambda_sw, w.w_slope,
                 w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,
-                w.b_cold_initial, w.refine_max_steps);
+                w.b_cold_initial, w.refine_max_steps, w.stop_when_settled ? 1 : 0);
   return buf;
 }
 
