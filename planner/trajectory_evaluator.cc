@@ -52,7 +52,8 @@ const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const Joi
   WaypointState& s = *state;
   if (s.valid && s.q == q) {
     if (s.with_gradients || !with_gradients) return s;
-    kin_.SetConfiguration(q);  // same pairs: only their gradients are missing
+    kin_.SetConfiguration(q);  // same pairs: only the Jacobians are missing
+    s.jacobian = kin_.Jacobian(grasp_site_);
     query.AddGradients(kin_, &s.contacts);
     s.with_gradients = true;
     return s;
@@ -60,7 +61,7 @@ const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const Joi
   kin_.SetConfiguration(q);
   s.q = q;
   s.T_world_grasp = kin_.FramePose(grasp_site_);
-  s.jacobian = kin_.Jacobian(grasp_site_);
+  s.jacobian = with_gradients ? kin_.Jacobian(grasp_site_) : FrameJacobian::Zero();
   query.Query(kin_, with_gradients, &s.contacts);
   s.with_gradients = with_gradients;
   s.valid = true;

@@ -25,7 +25,7 @@ namespace switchopt {
 struct WaypointState {
   JointVector q = JointVector::Zero();
   Pose T_world_grasp;
-  FrameJacobian jacobian = FrameJacobian::Zero();
+  FrameJacobian jacobian = FrameJacobian::Zero();  // of the grasping frame; computed with the gradients
   std::vector<ContactPair> contacts;  // pairs within the query distance
   bool with_gradients = false;
   bool valid = false;

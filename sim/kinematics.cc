@@ -27,7 +27,13 @@ void Kinematics::SetConfiguration(const JointVector& q) {
   const auto& adr = world_.planned_qpos();
   for (int i = 0; i < kDof; ++i) data_->qpos[adr[i]] = q[i];
   mj_kinematics(world_.model(), data_.get());
+  com_valid_ = false;
+}
+
+void Kinematics::EnsureJacobianData() const {
+  if (com_valid_) return;
   mj_comPos(world_.model(), data_.get());  // cdof and subtree_com: needed by mj_jac
+  com_valid_ = true;
 }
 
 Pose Kinematics::FramePose(int site) const {
@@ -39,6 +45,7 @@ Pose Kinematics::FramePose(int site) const {
 }
 
 FrameJacobian Kinematics::Jacobian(int site) const {
+  EnsureJacobianData();
   mj_jacSite(world_.model(), data_.get(), jacp_.data(), jacr_.data(), site);
   const int nv = world_.model()->nv;
   FrameJacobian J;
@@ -52,6 +59,7 @@ FrameJacobian Kinematics::Jacobian(int site) const {
 }
 
 Eigen::Matrix<double, 3, kDof> Kinematics::PointJacobian(int body, const Eigen::Vector3d& p_world) const {
+  EnsureJacobianData();
   mj_jac(world_.model(), data_.get(), jacp_.data(), nullptr, p_world.data(), body);
   const int nv = world_.model()->nv;
   Eigen::Matrix<double, 3, kDof> J;

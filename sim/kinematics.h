@@ -24,8 +24,10 @@ class Kinematics {
  public:
   explicit Kinematics(const World& world);
 
-  // Sets the planning joints and recomputes positions, orientations and the quantities Jacobians need
-  // (mj_kinematics + mj_comPos). Everything else queried afterwards refers to this configuration.
+  // Sets the planning joints and recomputes positions and orientations (mj_kinematics). The quantities
+  // Jacobians need (mj_comPos) follow on the first Jacobian asked for at this configuration: most
+  // configurations a planner visits (rejected steps, path-check samples, IK line searches) need none.
+  // Everything queried afterwards refers to this configuration.
   void SetConfiguration(const JointVector& q);
   const JointVector& configuration() const { return q_; }
 
@@ -41,6 +43,8 @@ class Kinematics {
   const World& world_;
   MjDataPtr data_;
   JointVector q_;
+  void EnsureJacobianData() const;            // mj_comPos once per configuration
+  mutable bool com_valid_ = false;
   mutable std::vector<double> jacp_, jacr_;  // 3 x nv scratch
 };
 
