@@ -20,7 +20,7 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
     const double joint = (x[i + 1] - x[i]).cwiseAbs().maxCoeff();
     const int n = std::max({1, static_cast<int>(std::ceil(joint / options.max_joint_step_rad)),
                             static_cast<int>(std::ceil(cart / options.max_cartesian_step_m))});
-    bool segment_collides = false;
+    double first_t = -1, deepest_t = -1, deepest = 0;
     for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
       const double t = static_cast<double>(k) / n;
       kin.SetConfiguration(x[i] + t * (x[i + 1] - x[i]));
@@ -28,15 +28,17 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
       ++out.samples;
       for (const ContactPair& p : pairs) {
         out.min_distance_m = std::min(out.min_distance_m, p.distance_m);
-        if (p.distance_m >= 0 || segment_collides) continue;
-        segment_collides = true;
-        out.collisions.push_back({static_cast<int>(i), t});
+        if (p.distance_m >= 0) continue;
+        if (first_t < 0) first_t = t;
+        if (p.distance_m < deepest) deepest = p.distance_m, deepest_t = t;
         if (out.collision_free)
           out.first_collision = std::string(mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)) + "|" +
                                 mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b) + " at segment " + std::to_string(i);
         out.collision_free = false;
       }
     }
+    if (first_t >= 0) out.collisions.push_back({static_cast<int>(i), first_t});
+    if (deepest_t >= 0 && deepest_t != first_t) out.collisions.push_back({static_cast<int>(i), deepest_t});
   }
   return out;
 }

@@ -21,7 +21,9 @@ struct PathCheck {
   double min_distance_m = 0;      // smallest pair distance seen (the query distance when none was closer)
   int samples = 0;
   std::string first_collision;    // "geomA|geomB at segment i" when not collision-free
-  // The first colliding sample of every colliding segment: (segment i, fraction t in [0, 1]).
+  // The first and the deepest colliding sample of every colliding segment (one entry when they coincide):
+  // (segment i, fraction t in [0, 1]). Path repair constrains both: constraining only the first left
+  // fingers tunnelling centimetres deep through a box further along the segment.
   std::vector<std::pair<int, double>> collisions;
 };
 

@@ -26,9 +26,9 @@ struct TrialOptions {
   int threads = 0;               // candidate evaluation and IK prefetch; 0 = all cores
   double success_merit = 0.03;   // paper §III-D
   // Path repair (a project addition, the same for every method): while the answer's straight segments
-  // collide between the constrained samples, add the first colliding configuration of every colliding
-  // segment as a constraint sample and optimize on from the answer, at most this many times.
-  int repair_rounds = 5;
+  // collide between the constrained samples, add the first and the deepest colliding configuration of
+  // every colliding segment as constraint samples and optimize on from the answer, at most this many times.
+  int repair_rounds = 10;       // 5 left 3 of 140 SwitchOpt answers colliding that 6-7 rounds cleared
   ProblemOptions problem;
   SqpOptions sqp;
   IkOptions ik;

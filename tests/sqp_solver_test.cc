@@ -72,6 +72,34 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   }
 }
 
+// The path check reports, per colliding segment, the first colliding sample and the deepest one (what
+// path repair constrains): the seed sweeps the arm through the post.
+TEST_F(SqpSolverTest, PathCheckReportsFirstAndDeepestCollisionOfEachSegment) {
+  SqpSolver solver(*world_, problem_, sqp_, "");
+  TrajectoryEvaluator& evaluator = solver.evaluator();
+  const PathCheck check = CheckPath(evaluator, seed_);
+  ASSERT_FALSE(check.collision_free);
+  auto deepest_at = [&](int segment, double t) {
+    evaluator.kinematics().SetConfiguration(seed_[segment] + t * (seed_[segment + 1] - seed_[segment]));
+    double d = INFINITY;
+    for (const ContactPair& p : evaluator.collision_query().Query(evaluator.kinematics(), false)) d = std::min(d, p.distance_m);
+    return d;
+  };
+  int with_deeper_sample = 0;
+  for (size_t k = 0; k < check.collisions.size(); ++k) {
+    const auto [segment, t] = check.collisions[k];
+    EXPECT_LT(deepest_at(segment, t), 0.0) << "segment " << segment << " t " << t;
+    if (k + 1 < check.collisions.size() && check.collisions[k + 1].first == segment) {  // first, then deepest
+      const double t_deep = check.collisions[k + 1].second;
+      EXPECT_GT(t_deep, t);
+      EXPECT_LT(deepest_at(segment, t_deep), deepest_at(segment, t));
+      ++with_deeper_sample;
+      ++k;
+    }
+  }
+  EXPECT_GE(with_deeper_sample, 1) << "the seed's sweep through the post should deepen along some segment";
+}
+
 TEST_F(SqpSolverTest, Deterministic) {
   SqpSolver a(*world_, problem_, sqp_, ""), b(*world_, problem_, sqp_, "");
   a.Init(target_, seed_);

@@ -9,6 +9,7 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   o->grasp_seed = static_cast<uint64_t>(f.Int("grasp-seed", static_cast<long>(o->grasp_seed), 0, 1L << 62));
   o->threads = static_cast<int>(f.Int("threads", o->threads, 0, 256));
   o->success_merit = f.Double("success-merit", o->success_merit, 1e-9, 1e9);
+  o->repair_rounds = static_cast<int>(f.Int("repair-rounds", o->repair_rounds, 0, 100));
   ProblemOptions& p = o->problem;
   p.num_waypoints = static_cast<int>(f.Int("waypoints", p.num_waypoints, 4, 500));
   p.standoff_from_end = static_cast<int>(f.Int("standoff-from-end", p.standoff_from_end, 2, 498));
@@ -57,6 +58,7 @@ std::string TrialTuningFlagsHelp() {
   char buf[2048];
   std::snprintf(buf, sizeof(buf),
                 "  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
+                "  --repair-rounds R (%d)\n"
                 "  problem: --waypoints N (%d) --standoff-from-end S (%d) --standoff-m D (%g) --w-velocity (%g)\n"
                 "           --w-cartesian-pos (%g) --w-cartesian-rot (%g) --w-goal-pos (%g) --w-goal-rot (%g)\n"
                 "           --w-standoff-pos (%g) --w-standoff-rot (%g) --margin-env (%g) --margin-self (%g)\n"
@@ -65,7 +67,7 @@ std::string TrialTuningFlagsHelp() {
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
                 "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
                 "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n",
-                o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, p.num_waypoints,
+                o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
                 p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,

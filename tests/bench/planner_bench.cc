@@ -2,6 +2,9 @@
 // medians Google Benchmark measures (--benchmark_repetitions=N --benchmark_report_aggregates_only=true).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "planner/candidate_evaluator.h"
 #include "planner/grasp_generator.h"
 #include "planner/ik_cache.h"
 #include "planner/sqp_solver.h"
@@ -18,6 +21,69 @@ World& Scene10() {
   }();
   return *world;
 }
+
+// How SwitchOpt's candidate scoring grows with K (issue: "measure how time per evaluation grows with K").
+// Scene 25's sugar box (about 44 % of its candidates reachable), a decision point 12 steps into a solve
+// toward the first reachable candidate (tail s_t = 29 of 30). IK is computed beforehand (its cost is
+// grasp_bench's). Two regimes: the exact argmin over every candidate (cutoff +inf: what an exploration
+// draw needs) and the branch and bound against the decision threshold of that moment. Counters: K, reachable
+// candidates, exact evaluations per decision, seconds per exact evaluation (time_per_eval).
+void BM_CandidateScoring(benchmark::State& state) {
+  static std::unique_ptr<World> world = [] {
+    auto w = World::Load(25);
+    w->SetQueryDistance(ProblemOptions{}.query_distance_m);
+    return w;
+  }();
+  const bool exact_argmin = state.range(1) == 1;
+  GraspGeneratorOptions gen;
+  gen.count = static_cast<int>(state.range(0));
+  const GraspSet grasps = GenerateGrasps(*world, "004_sugar_box", gen);
+  const ProblemOptions problem;
+  IkCache ik(*world, grasps, problem.margins, IkOptions{}, 0);
+  std::vector<CandidateInput> inputs;
+  for (size_t c = 0; c < grasps.grasps.size(); ++c) {
+    const IkSolution& s = ik.Get(static_cast<int>(c));
+    if (!s.reachable) continue;
+    const GraspTarget t{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m};
+    inputs.push_back({static_cast<int>(c), t, s.q_standoff, s.q_grasp});
+  }
+  if (inputs.size() < 2) {
+    state.SkipWithError("fewer than two reachable sugar-box grasps");
+    return;
+  }
+  const CandidateInput current = inputs.front();
+  inputs.erase(inputs.begin());
+  SqpSolver solver(*world, problem, SqpOptions{}, "004_sugar_box");
+  solver.Init(current.target, InterpolateSeed(problem, StartConfiguration(), current.q_standoff, current.q_grasp,
+                                              current.target.opening_m));
+  for (int i = 0; i < 12; ++i) solver.Step();
+  CandidateScoring scoring;
+  scoring.first_free = 1;  // s_t = 29 at t = 12: every waypoint but q_0 is editable
+  scoring.cold_factor = std::exp(-0.1 * 29);
+  scoring.switch_cost = 0.05 * 29 / 30;
+  scoring.rho_tail = 1e-3;
+  scoring.rho_ik = 1e-2;
+  scoring.q_ik_current = current.q_grasp;
+  const double m = solver.merit();
+  const double cutoff = exact_argmin ? INFINITY : m - std::max(1e-3, 8e-3 * m);
+  CandidateEvaluator evaluator(*world, problem, "004_sugar_box", 1);
+  int evaluations = 0, decisions = 0;
+  for (auto _ : state) {
+    const int before = evaluator.exact_evaluations();
+    benchmark::DoNotOptimize(evaluator.Best(solver.trajectory(), inputs, scoring, cutoff));
+    evaluations += evaluator.exact_evaluations() - before;
+    ++decisions;
+  }
+  state.counters["K"] = static_cast<double>(grasps.grasps.size());
+  state.counters["reachable"] = static_cast<double>(inputs.size() + 1);
+  state.counters["evals_per_decision"] = static_cast<double>(evaluations) / decisions;
+  state.counters["time_per_eval"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate |
+                                                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CandidateScoring)
+    ->ArgsProduct({{25, 50, 100, 200, 300}, {0, 1}})
+    ->ArgNames({"K", "exact_argmin"})
+    ->Unit(benchmark::kMillisecond);
 
 // Steps from the paper's seed toward the drill's first reachable grasp; the solver is re-initialized
 // whenever it converges so that every timed call is a real step.
