@@ -77,8 +77,9 @@ void BM_CandidateScoring(benchmark::State& state) {
   state.counters["K"] = static_cast<double>(grasps.grasps.size());
   state.counters["reachable"] = static_cast<double>(inputs.size() + 1);
   state.counters["evals_per_decision"] = static_cast<double>(evaluations) / decisions;
-  state.counters["time_per_eval"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate |
-                                                                                           benchmark::Counter::kInvert);
+  if (evaluations > 0)  // the bound may prune every candidate: then there is no evaluation to time
+    state.counters["time_per_eval"] = benchmark::Counter(static_cast<double>(evaluations),
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CandidateScoring)
     ->ArgsProduct({{25, 50, 100, 200, 300}, {0, 1}})
