@@ -10,6 +10,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 option(SWITCHOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWITCHOPT_BENCHMARKS "Build the Google Benchmark programs (never run by ctest)" ON)
 if(SWITCHOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

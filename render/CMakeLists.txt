@@ -20,7 +20,7 @@ target_compile_features(switchopt_render PUBLIC cxx_std_17)
 
 # Google Benchmark (reports only, never asserts): context setup and 640x480 frame times.
 find_package(benchmark CONFIG QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND SWITCHOPT_BENCHMARKS)
   add_executable(render_bench render_bench.cc)
   target_link_libraries(render_bench PRIVATE switchopt_render benchmark::benchmark_main)
   # Execution real-time factor and 640x480 filmstrip frame time on scene 10.
