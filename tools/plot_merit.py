@@ -84,7 +84,7 @@ def plot(trials, examples, args, out):
     runs = [trials[s] for s in sorted(trials)]
     m = merit_matrix(runs)
     floor = np.nanmin(m[m > 0]) / 10 if np.any(m > 0) else 1e-9  # log axis: keep exact zeros visible
-    m = np.where(m > 0, m, floor)
+    m = np.where(np.isnan(m) | (m > 0), m, floor)  # NaN = the trial has ended: it must stay NaN
     running = np.sum(~np.isnan(m), axis=1)
     enough = running >= max(2, args.min_running * len(runs))
     it = np.arange(1, m.shape[0] + 1)
