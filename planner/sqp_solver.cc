@@ -1,5 +1,6 @@
 #include "planner/sqp_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,6 +44,13 @@ Eigen::Matrix<double, kPoseRows, 1> PoseWeights(double w_pos, double w_rot) {
 }
 
 }  // namespace
+
+bool MeritStagnated(const std::vector<double>& merits, int window, double rel) {
+  if (static_cast<int>(merits.size()) <= window) return false;
+  const double before = *std::min_element(merits.begin(), merits.end() - window);
+  const double now = std::min(before, *std::min_element(merits.end() - window, merits.end()));
+  return before - now < std::max(1e-7, rel * now);
+}
 
 SqpSolver::SqpSolver(const World& world, const ProblemOptions& problem, const SqpOptions& options,
                      const std::string& target_object)
@@ -266,13 +274,9 @@ SolveSummary SqpSolver::SolveUntilStagnation(const std::function<void(const Step
       summary.termination = "converged";
       break;
     }
-    const int w = options_.stagnation_window;
-    if (static_cast<int>(best_history.size()) > w) {
-      const double before = best_history[best_history.size() - 1 - w], now = best_history.back();
-      if (before - now < std::max(1e-7, options_.stagnation_rel * now)) {
-        summary.termination = "stagnation";
-        break;
-      }
+    if (MeritStagnated(best_history, options_.stagnation_window, options_.stagnation_rel)) {
+      summary.termination = "stagnation";
+      break;
     }
     if (summary.steps >= max_steps) {
       summary.termination = "max_steps";

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "planner/trajectory_evaluator.h"
 
@@ -73,6 +74,10 @@ struct SolveSummary {
   std::string termination;      // why it stopped: "converged", "stagnation", "max_steps"
   double best_merit = 0;
 };
+
+// The stagnation rule (SqpOptions::stagnation_window / stagnation_rel): the lowest of `merits` improved by
+// less than rel * lowest (or 1e-7 absolute) over the last `window` values. False with `window` values or fewer.
+bool MeritStagnated(const std::vector<double>& merits, int window, double rel);
 
 class SqpSolver {
  public:

@@ -69,12 +69,8 @@ class SwitchOptRun {
 
   // SwitchOptOptions::stop_when_settled: the current target stopped improving with a successful merit.
   bool CurrentTargetStagnated() const {
-    if (ctx_.solver.converged()) return true;
-    const int w = ctx_.options.sqp.stagnation_window;
-    if (static_cast<int>(merits_.size()) <= w) return false;
-    const double before = *std::min_element(merits_.begin(), merits_.end() - w);
-    const double now = std::min(before, *std::min_element(merits_.end() - w, merits_.end()));
-    return before - now < std::max(1e-7, ctx_.options.sqp.stagnation_rel * now);
+    return ctx_.solver.converged() ||
+           MeritStagnated(merits_, ctx_.options.sqp.stagnation_window, ctx_.options.sqp.stagnation_rel);
   }
 
   // Returns false when the run has settled (see SwitchOptOptions::stop_when_settled).
@@ -83,8 +79,11 @@ class SwitchOptRun {
     const int h = HorizonFromTail(s_t, o_);
     const double m_stay = PredictMerit(merits_.back(), LogMeritSlope(merits_, o_.w_slope), h);
     const double switch_cost = o_.lambda_sw * static_cast<double>(s_t) / n_;
-    if (o_.stop_when_settled && m_stay - SwitchThreshold(m_stay, o_) <= switch_cost &&
-        ctx_.solver.merit() <= ctx_.options.success_merit && CurrentTargetStagnated())
+    // A decision switch needs M_hat < M_stay - M_thresh, and no candidate's M_hat is below the switch cost.
+    const double decision_limit = m_stay - SwitchThreshold(m_stay, o_);
+    const bool no_decision_possible = decision_limit <= switch_cost;
+    if (o_.stop_when_settled && no_decision_possible && ctx_.solver.merit() <= ctx_.options.success_merit &&
+        CurrentTargetStagnated())
       return false;
     // Drawn at every decision point, so the exploration stream does not depend on the candidates' scores.
     const bool explore = std::uniform_real_distribution<double>(0.0, 1.0)(ctx_.rng) < o_.epsilon_explore;
@@ -95,10 +94,10 @@ class SwitchOptRun {
     scoring.rho_tail = o_.rho_tail;
     scoring.rho_ik = o_.rho_ik;
     scoring.q_ik_current = ctx_.ik.Get(current_).q_grasp;
-    // Without exploration only a candidate below M_stay - M_thresh matters, and none can be below the
-    // switch cost: skip the evaluation when that is already out of reach.
-    const double cutoff = explore ? std::numeric_limits<double>::infinity() : m_stay - SwitchThreshold(m_stay, o_);
-    if (!explore && cutoff <= scoring.switch_cost) return true;
+    // Without exploration only a candidate below the decision limit matters: skip the evaluation when
+    // none can be.
+    if (!explore && no_decision_possible) return true;
+    const double cutoff = explore ? std::numeric_limits<double>::infinity() : decision_limit;
     const double t0 = ctx_.recorder.ElapsedMs();
     const int before = candidates_.exact_evaluations();
     const CandidateScore best = candidates_.Best(ctx_.solver.trajectory(), Alternatives(), scoring, cutoff);

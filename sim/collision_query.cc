@@ -77,6 +77,22 @@ namespace {
 bool IsRound(int type) { return type == mjGEOM_CAPSULE || type == mjGEOM_SPHERE; }
 bool IsBoxOrCylinder(int type) { return type == mjGEOM_BOX || type == mjGEOM_CYLINDER; }
 
+// The exact contact of a capsule or sphere geom with a box or cylinder geom at the configuration of d.
+PrimitiveContact ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom) {
+  const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * capsule);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(d->geom_xmat + 9 * capsule);
+  const double* size = m->geom_size + 3 * capsule;
+  const double half_length = m->geom_type[capsule] == mjGEOM_CAPSULE ? size[1] : 0.0;
+  ConvexSolid s;
+  s.type = m->geom_type[solid_geom] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
+  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * solid_geom);
+  s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * solid_geom);
+  const double* ss = m->geom_size + 3 * solid_geom;
+  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(ss[0], ss[1], ss[2]) : Eigen::Vector3d(ss[0], ss[0], ss[1]);
+  const Eigen::Vector3d axis = Rc.col(2);
+  return CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], s);
+}
+
 }  // namespace
 
 // MuJoCo's capsule-box distance saturates at -radius once the axis is inside the box, and its cylinder
@@ -102,21 +118,6 @@ void CollisionQuery::CorrectPrimitivePairs(const mjData* d, std::vector<ContactP
   pairs->erase(std::remove_if(pairs->begin(), pairs->end(),
                               [&](const ContactPair& p) { return p.distance_m > query_distance; }),
                pairs->end());
-}
-
-PrimitiveContact CollisionQuery::ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom) {
-  const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * capsule);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(d->geom_xmat + 9 * capsule);
-  const double* size = m->geom_size + 3 * capsule;
-  const double half_length = m->geom_type[capsule] == mjGEOM_CAPSULE ? size[1] : 0.0;
-  ConvexSolid s;
-  s.type = m->geom_type[solid_geom] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
-  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * solid_geom);
-  s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * solid_geom);
-  const double* ss = m->geom_size + 3 * solid_geom;
-  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(ss[0], ss[1], ss[2]) : Eigen::Vector3d(ss[0], ss[0], ss[1]);
-  const Eigen::Vector3d axis = Rc.col(2);
-  return CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], s);
 }
 
 void CollisionQuery::AddGradients(const Kinematics& kin, std::vector<ContactPair>* pairs) const {

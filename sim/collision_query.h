@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "sim/kinematics.h"
-#include "sim/primitive_distance.h"
 
 namespace switchopt {
 
@@ -62,7 +61,6 @@ class CollisionQuery {
   double SafetyMargin(int geom_a, int geom_b, bool self) const;
   // Replaces MuJoCo's distances of capsule/sphere-box/cylinder pairs where they are wrong (see .cc).
   void CorrectPrimitivePairs(const mjData* d, std::vector<ContactPair>* pairs) const;
-  static PrimitiveContact ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom);
 
   const World& world_;
   CollisionMargins margins_;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sim/collision_query.h"
+#include "sim/primitive_distance.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
