@@ -20,6 +20,8 @@ std::string SqpOptions::Validate() const {
     return "penalty settings must satisfy initial_penalty > 0, increase ratio > 1, increases >= 0";
   if (!(constraint_tolerance_m >= 0)) return "constraint_tolerance_m must be >= 0";
   if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
+  if (subproblem_line_search != "bisection" && subproblem_line_search != "quadratic" && subproblem_line_search != "cubic")
+    return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
   if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
     return "stagnation_window >= 1, stagnation_rel >= 0 and max_steps >= 1 are required";
   return "";
@@ -198,6 +200,9 @@ double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
   opts.function_tolerance = 1e-10;
   opts.gradient_tolerance = 1e-12;
   opts.parameter_tolerance = 1e-10;
+  opts.line_search_interpolation_type = options_.subproblem_line_search == "bisection" ? ceres::BISECTION
+                                      : options_.subproblem_line_search == "quadratic" ? ceres::QUADRATIC
+                                                                                        : ceres::CUBIC;
   ceres::Solver::Summary summary;
   ceres::Solve(opts, &sub->problem, &summary);
   *x_new = sub->x;

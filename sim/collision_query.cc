@@ -14,7 +14,7 @@ std::string CollisionMargins::Validate() const {
 }
 
 CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object)
-    : world_(world), margins_(margins) {
+    : world_(world), margins_(margins), pairs_(QueryPairs(world)) {
   if (!target_object.empty()) target_body_ = world.ObjectBody(target_object);
   const mjModel* m = world.model();
   is_gripper_geom_.assign(m->ngeom, false);
@@ -38,86 +38,110 @@ std::vector<ContactPair> CollisionQuery::Query(const Kinematics& kin, bool with_
   return out;
 }
 
-void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const {
-  const mjModel* m = world_.model();
-  mjData* d = kin.data();
-  d->warning[mjWARN_CONTACTFULL].number = 0;
-  mj_collision(m, d);
-  if (d->warning[mjWARN_CONTACTFULL].number > 0)
-    throw std::runtime_error("MuJoCo contact buffer full: collision pairs were dropped (raise nconmax)");
-  out->clear();
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    const bool robot1 = world_.IsRobotGeom(c.geom1), robot2 = world_.IsRobotGeom(c.geom2);
-    if (!robot1 && !robot2) continue;  // object resting on the table: not the robot's business
-    const bool swap = !robot1;
-    const int a = swap ? c.geom2 : c.geom1, b = swap ? c.geom1 : c.geom2;
-    Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
-    if (swap) n = -n;
-    auto it = std::find_if(out->begin(), out->end(), [&](const ContactPair& p) { return p.geom_a == a && p.geom_b == b; });
-    if (it != out->end() && it->distance_m <= c.dist) continue;
-    if (it == out->end()) it = out->insert(out->end(), ContactPair{});
-    ContactPair& p = *it;
-    p.geom_a = a;
-    p.geom_b = b;
-    p.self = robot1 && robot2;
-    p.distance_m = c.dist;
-    p.safety_margin_m = SafetyMargin(a, b, p.self);
-    p.normal = n;
-    const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
-    p.point_a = mid - 0.5 * c.dist * n;
-    p.point_b = mid + 0.5 * c.dist * n;
-  }
-  CorrectPrimitivePairs(d, out);
-  if (with_gradients) AddGradients(kin, out);
-}
-
 namespace {
 
-bool IsRound(int type) { return type == mjGEOM_CAPSULE || type == mjGEOM_SPHERE; }
+using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
 bool IsBoxOrCylinder(int type) { return type == mjGEOM_BOX || type == mjGEOM_CYLINDER; }
 
-// The exact contact of a capsule or sphere geom with a box or cylinder geom at the configuration of d.
-PrimitiveContact ExactContact(const mjModel* m, const mjData* d, int capsule, int solid_geom) {
+// Geom g (a box or cylinder) at the configuration of d.
+ConvexSolid GeomSolid(const mjModel* m, const mjData* d, int g) {
+  ConvexSolid s;
+  s.type = m->geom_type[g] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
+  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+  s.R = Eigen::Map<const RowMajor3>(d->geom_xmat + 9 * g);
+  const double* size = m->geom_size + 3 * g;
+  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(size[0], size[1], size[2])
+                                             : Eigen::Vector3d(size[0], size[0], size[1]);
+  return s;
+}
+
+// Whether geoms a and b can be within `margin`: MuJoCo's bounding-sphere early-out, tightened where one
+// geom is a box or cylinder to the distance from the other's center to that solid minus the other's
+// bounding radius (the table top's bounding sphere alone reaches every link near the table). Planes have
+// no bounding sphere (rbound 0) and always pass.
+bool MayBeWithin(const mjModel* m, const mjData* d, int a, int b, double margin) {
+  const double ra = m->geom_rbound[a], rb = m->geom_rbound[b];
+  if (ra <= 0.0 || rb <= 0.0) return true;
+  const Eigen::Map<const Eigen::Vector3d> ca(d->geom_xpos + 3 * a), cb(d->geom_xpos + 3 * b);
+  const double reach = ra + rb + margin;
+  if ((ca - cb).squaredNorm() > reach * reach) return false;
+  if (IsBoxOrCylinder(m->geom_type[b])) return PointSignedDistance(GeomSolid(m, d, b), ca) - ra <= margin;
+  if (IsBoxOrCylinder(m->geom_type[a])) return PointSignedDistance(GeomSolid(m, d, a), cb) - rb <= margin;
+  return true;
+}
+
+// The closest of MuJoCo's narrowphase contacts of (a, b) within the margin; false if there is none.
+bool MujocoContact(const mjModel* m, const mjData* d, int a, int b, double margin, ContactPair* p) {
+  // MuJoCo's function table is filled for type1 <= type2 only; its normal points from geom1 to geom2.
+  const bool swap = m->geom_type[a] > m->geom_type[b];
+  const int g1 = swap ? b : a, g2 = swap ? a : b;
+  const mjfCollision collide = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]];
+  if (!collide) return false;
+  mjContact con[mjMAXCONPAIR];
+  const int n = collide(m, d, con, g1, g2, margin);
+  int best = -1;
+  for (int i = 0; i < n; ++i)
+    if (con[i].dist <= margin && (best < 0 || con[i].dist < con[best].dist)) best = i;
+  if (best < 0) return false;
+  const mjContact& c = con[best];
+  p->distance_m = c.dist;
+  p->normal = Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]) * (swap ? -1.0 : 1.0);
+  const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);  // MuJoCo's contact point: between the surfaces
+  p->point_a = mid - 0.5 * c.dist * p->normal;
+  p->point_b = mid + 0.5 * c.dist * p->normal;
+  return true;
+}
+
+// The exact contact of a capsule or sphere geom with a box or cylinder geom (sim/primitive_distance.h),
+// written into p with a as the robot geom.
+void ExactContact(const mjModel* m, const mjData* d, int a, int b, ContactPair* p) {
+  const bool a_round = !IsBoxOrCylinder(m->geom_type[a]);
+  const int capsule = a_round ? a : b, solid_geom = a_round ? b : a;
   const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * capsule);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(d->geom_xmat + 9 * capsule);
+  const Eigen::Map<const RowMajor3> Rc(d->geom_xmat + 9 * capsule);
   const double* size = m->geom_size + 3 * capsule;
   const double half_length = m->geom_type[capsule] == mjGEOM_CAPSULE ? size[1] : 0.0;
-  ConvexSolid s;
-  s.type = m->geom_type[solid_geom] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
-  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * solid_geom);
-  s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * solid_geom);
-  const double* ss = m->geom_size + 3 * solid_geom;
-  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(ss[0], ss[1], ss[2]) : Eigen::Vector3d(ss[0], ss[0], ss[1]);
   const Eigen::Vector3d axis = Rc.col(2);
-  return CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], s);
+  const PrimitiveContact e =
+      CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], GeomSolid(m, d, solid_geom));
+  p->distance_m = e.distance_m;
+  p->normal = a_round ? e.normal : Eigen::Vector3d(-e.normal);
+  p->point_a = a_round ? e.point_capsule : e.point_solid;
+  p->point_b = a_round ? e.point_solid : e.point_capsule;
 }
 
 }  // namespace
 
-// MuJoCo's capsule-box distance saturates at -radius once the axis is inside the box, and its cylinder
-// distances are libccd estimates (primitive_distance.h): such pairs get the exact signed distance. Pairs
-// MuJoCo found are a superset of those truly within the query distance (its errors under-estimate), so a
-// pair the exact distance puts beyond the query distance is dropped.
-void CollisionQuery::CorrectPrimitivePairs(const mjData* d, std::vector<ContactPair>* pairs) const {
+// The pair's distance as primitive_distance.h explains: MuJoCo's capsule-box distance saturates at -radius
+// once the axis is inside the box, and its cylinder distances are libccd estimates.
+bool CollisionQuery::PairContact(const mjData* d, const QueryPair& q, double margin, ContactPair* p) const {
   const mjModel* m = world_.model();
-  const double query_distance = world_.query_distance_m();
-  for (ContactPair& p : *pairs) {
-    const int ta = m->geom_type[p.geom_a], tb = m->geom_type[p.geom_b];
-    const bool round_a = IsRound(ta) && IsBoxOrCylinder(tb), round_b = IsRound(tb) && IsBoxOrCylinder(ta);
-    if (!round_a && !round_b) continue;
-    const int capsule = round_a ? p.geom_a : p.geom_b, solid_geom = round_a ? p.geom_b : p.geom_a;
-    // Separated capsule-box distances are exact in MuJoCo; only penetrating ones can be saturated.
-    if (m->geom_type[solid_geom] == mjGEOM_BOX && p.distance_m >= 0.0) continue;
-    const PrimitiveContact c = ExactContact(m, d, capsule, solid_geom);
-    p.distance_m = c.distance_m;
-    p.normal = round_a ? c.normal : Eigen::Vector3d(-c.normal);
-    p.point_a = round_a ? c.point_capsule : c.point_solid;
-    p.point_b = round_a ? c.point_solid : c.point_capsule;
+  if (q.distance == PairDistance::kExact) {
+    ExactContact(m, d, q.geom_a, q.geom_b, p);
+    if (p->distance_m > margin) return false;
+  } else {
+    if (!MujocoContact(m, d, q.geom_a, q.geom_b, margin, p)) return false;
+    if (q.distance == PairDistance::kMujocoExactIfPenetrating && p->distance_m < 0.0)
+      ExactContact(m, d, q.geom_a, q.geom_b, p);
   }
-  pairs->erase(std::remove_if(pairs->begin(), pairs->end(),
-                              [&](const ContactPair& p) { return p.distance_m > query_distance; }),
-               pairs->end());
+  p->geom_a = q.geom_a;
+  p->geom_b = q.geom_b;
+  p->self = q.self;
+  p->safety_margin_m = SafetyMargin(q.geom_a, q.geom_b, q.self);
+  p->gradient.setZero();
+  return true;
+}
+
+void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const {
+  const mjModel* m = world_.model();
+  const mjData* d = kin.data();
+  const double margin = world_.query_distance_m();
+  out->clear();
+  ContactPair p;
+  for (const QueryPair& q : pairs_)
+    if (MayBeWithin(m, d, q.geom_a, q.geom_b, margin) && PairContact(d, q, margin, &p)) out->push_back(p);
+  if (with_gradients) AddGradients(kin, out);
 }
 
 void CollisionQuery::AddGradients(const Kinematics& kin, std::vector<ContactPair>* pairs) const {

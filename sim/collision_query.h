@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/kinematics.h"
+#include "sim/query_pairs.h"
 
 namespace switchopt {
 
@@ -45,8 +46,8 @@ class CollisionQuery {
   // `target_object` may be empty (no grasp margin). Throws std::invalid_argument for an unknown object.
   CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object);
 
-  // Pairs at the configuration `kin` was last set to. With `with_gradients` false the (cheaper) gradient
-  // stays zero. Throws std::runtime_error if MuJoCo's contact buffer overflowed (contacts were dropped).
+  // Pairs at the configuration `kin` was last set to (of the pairs sim/query_pairs.h lists). With
+  // `with_gradients` false the (cheaper) gradient stays zero.
   std::vector<ContactPair> Query(const Kinematics& kin, bool with_gradients = true) const;
   // Same pairs into a caller-owned buffer (no allocation once it has grown).
   void Query(const Kinematics& kin, bool with_gradients, std::vector<ContactPair>* out) const;
@@ -59,13 +60,14 @@ class CollisionQuery {
 
  private:
   double SafetyMargin(int geom_a, int geom_b, bool self) const;
-  // Replaces MuJoCo's distances of capsule/sphere-box/cylinder pairs where they are wrong (see .cc).
-  void CorrectPrimitivePairs(const mjData* d, std::vector<ContactPair>* pairs) const;
+  // The contact of one listed pair if it is within `margin` (m); false otherwise.
+  bool PairContact(const mjData* d, const QueryPair& q, double margin, ContactPair* p) const;
 
   const World& world_;
   CollisionMargins margins_;
   int target_body_ = -1;
   std::vector<bool> is_gripper_geom_;
+  std::vector<QueryPair> pairs_;
 };
 
 }  // namespace switchopt

@@ -1,5 +1,6 @@
 #include "sim/primitive_distance.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace switchopt {
@@ -38,6 +39,18 @@ double CylinderSignedDistance(const Eigen::Vector3d& q, double radius, double ha
   return radial_nearest ? dr : dz;
 }
 
+// The same distances without normals, in the solid's frame: what the search along the capsule's axis
+// evaluates ~50 times per pair.
+double LocalSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& q) {
+  if (solid.type == ConvexSolid::Type::kBox) {
+    const Eigen::Vector3d d = q.cwiseAbs() - solid.half;
+    const double outside = d.maxCoeff();
+    return outside > 0.0 ? d.cwiseMax(0.0).norm() : outside;
+  }
+  const double dr = std::sqrt(q.x() * q.x() + q.y() * q.y()) - solid.half.x(), dz = std::abs(q.z()) - solid.half.z();
+  return dr > 0 && dz > 0 ? std::sqrt(dr * dr + dz * dz) : std::max(dr, dz);
+}
+
 }  // namespace
 
 double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p, Eigen::Vector3d* outward_normal) {
@@ -50,10 +63,14 @@ double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p, E
   return dist;
 }
 
+double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p) {
+  return LocalSignedDistance(solid, solid.R.transpose() * (p - solid.center));
+}
+
 PrimitiveContact CapsuleSolidContact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
                                      const ConvexSolid& solid) {
-  Eigen::Vector3d n;
-  auto f = [&](double s) { return PointSignedDistance(solid, a + s * (b - a), &n); };
+  const Eigen::Vector3d la = solid.R.transpose() * (a - solid.center), lb = solid.R.transpose() * (b - solid.center);
+  auto f = [&](double s) { return LocalSignedDistance(solid, la + s * (lb - la)); };
   double best_s = 0.0, best = f(0.0);
   if ((b - a).squaredNorm() > 0.0) {
     if (const double f1 = f(1.0); f1 < best) best = f1, best_s = 1.0;
@@ -72,6 +89,7 @@ PrimitiveContact CapsuleSolidContact(const Eigen::Vector3d& a, const Eigen::Vect
     if (const double fs = f(s); fs < best) best = fs, best_s = s;
   }
   const Eigen::Vector3d p = a + best_s * (b - a);
+  Eigen::Vector3d n;
   const double sd = PointSignedDistance(solid, p, &n);
   PrimitiveContact c;
   c.distance_m = sd - radius;

@@ -27,6 +27,8 @@ struct ConvexSolid {
 // Signed distance from p to the solid's surface (negative inside) and the outward unit normal of the
 // nearest surface point (the direction in which the distance grows fastest).
 double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p, Eigen::Vector3d* outward_normal);
+// The same distance without the normal (cheaper).
+double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p);
 
 struct PrimitiveContact {
   double distance_m = 0;

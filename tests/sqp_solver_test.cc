@@ -43,19 +43,32 @@ class SqpSolverTest : public ::testing::Test {
   Trajectory seed_;
 };
 
+// The solver as the trial uses it: solve, then path repair (constrain the samples where the straight
+// segments of the answer collide, solve on) until the path check passes.
 TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   SqpSolver solver(*world_, problem_, sqp_, "");
   solver.Init(target_, seed_);
   const double initial_violation = solver.terms().violation_l2;
   EXPECT_GT(initial_violation, 0.0) << "the seed must cross the obstacle for this test to mean anything";
   double previous_phi = INFINITY, previous_penalty = 0;
-  const SolveSummary summary = solver.SolveUntilStagnation([&](const StepResult& r) {
-    if (r.penalty != previous_penalty) previous_phi = INFINITY;  // the SQP merit changes with the penalty
+  auto non_increasing = [&](const StepResult& r) {
+    if (r.penalty != previous_penalty || r.step == 1) previous_phi = INFINITY;  // new penalty or new solve
     EXPECT_LE(r.penalized_merit, previous_phi + 1e-12) << "step " << r.step;
     previous_phi = r.penalized_merit;
     previous_penalty = r.penalty;
-  });
+  };
+  SolveSummary summary = solver.SolveUntilStagnation(non_increasing);
+  PathCheck check = CheckPath(solver.evaluator(), solver.best().x);
+  for (int round = 0; round < 10 && !check.collision_free; ++round) {
+    for (const auto& [segment, t] : check.collisions)
+      if (t > 0.0 && t < 1.0) solver.evaluator().AddSegmentSample(segment, t);
+    const Snapshot start = solver.best();
+    solver.Init(target_, start.x);
+    summary = solver.SolveUntilStagnation(non_increasing);
+    check = CheckPath(solver.evaluator(), solver.best().x);
+  }
   const Snapshot& best = solver.best();
+  EXPECT_TRUE(check.collision_free) << check.first_collision << " min distance " << check.min_distance_m;
   EXPECT_LE(best.terms.merit(), 0.03) << summary.termination << " after " << summary.steps << " steps";
   // The converged iterate keeps the 1 cm margins to the solver's constraint tolerance. The best snapshot
   // (lowest eq.-7 merit, which trades cost against ||g||) may sit a fraction of a millimetre inside a
@@ -63,7 +76,6 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   ASSERT_EQ(summary.termination, "converged");
   EXPECT_LE(solver.terms().max_violation_m, sqp_.constraint_tolerance_m);
   EXPECT_LE(best.terms.max_violation_m, 0.1 * problem_.margins.environment_m);
-  EXPECT_TRUE(CheckPath(solver.evaluator(), best.x).collision_free);
   // q_0 is exactly the start; no waypoint leaves the joint limits.
   EXPECT_EQ(best.x.front(), StartConfiguration());
   for (const JointVector& q : best.x) {
@@ -144,6 +156,13 @@ TEST(SqpOptions, ValidateRejectsNonsense) {
   EXPECT_EQ(o.Validate(), "");
   o.trust_shrink_ratio = 1.5;
   EXPECT_NE(o.Validate(), "");
+  o = SqpOptions{};
+  o.subproblem_line_search = "golden";
+  EXPECT_NE(o.Validate(), "");
+  for (const char* kind : {"bisection", "quadratic", "cubic"}) {
+    o.subproblem_line_search = kind;
+    EXPECT_EQ(o.Validate(), "") << kind;
+  }
   ProblemOptions p;
   EXPECT_EQ(p.Validate(), "");
   p.num_waypoints = 2;

@@ -32,6 +32,8 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   s.max_steps = static_cast<int>(f.Int("max-steps", s.max_steps, 1, 100000));
   s.stagnation_window = static_cast<int>(f.Int("stagnation-window", s.stagnation_window, 1, 10000));
   s.stagnation_rel = f.Double("stagnation-rel", s.stagnation_rel, 0.0, 1.0);
+  s.subproblem_iterations = static_cast<int>(f.Int("subproblem-iterations", s.subproblem_iterations, 1, 1000));
+  s.subproblem_line_search = f.String("subproblem-line-search", s.subproblem_line_search);
   SwitchOptOptions& w = o->switchopt;
   w.lambda_sw = f.Double("lambda-sw", w.lambda_sw, 0.0, 1e6);
   w.w_slope = static_cast<int>(f.Int("w-slope", w.w_slope, 2, 10000));
@@ -64,6 +66,7 @@ std::string TrialTuningFlagsHelp() {
                 "           --w-standoff-pos (%g) --w-standoff-rot (%g) --margin-env (%g) --margin-self (%g)\n"
                 "           --margin-gripper-env (%g) --margin-target (%g) --query-distance (%g)\n"
                 "  SQP: --trust-box (%g) --penalty (%g) --max-steps (%d) --stagnation-window (%d) --stagnation-rel (%g)\n"
+                "       --subproblem-iterations (%d) --subproblem-line-search bisection|quadratic|cubic (%s)\n"
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
                 "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
                 "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n",
@@ -71,7 +74,8 @@ std::string TrialTuningFlagsHelp() {
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
                 p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,
-                s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, w.lambda_sw, w.w_slope,
+                s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, s.subproblem_iterations,
+                s.subproblem_line_search.c_str(), w.lambda_sw, w.w_slope,
                 w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,
                 w.b_cold_initial, w.refine_max_steps, w.stop_when_settled ? 1 : 0);
   return buf;
