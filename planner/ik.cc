@@ -74,7 +74,7 @@ PoseError PoseErrorOf(const Pose& T_world_frame, const Pose& T_world_target) {
 
 IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
                    const IkOptions& options)
-    : world_(world), options_(options), kin_(world), collisions_(world, margins, target_object),
+    : world_(world), options_(options), kin_(world), chain_(world), collisions_(world, margins, target_object),
       site_(world.FrameSite(kGraspFrame)), lower_(world.lower_limits()), upper_(world.upper_limits()) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("IK options: " + why);
   if (const std::string why = margins.Validate(); !why.empty()) throw std::invalid_argument("collision margins: " + why);
@@ -111,8 +111,8 @@ IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& 
   const double w = options_.orientation_weight_m_per_rad;
   PoseResult r;
   r.q = Clamp(seed);
-  kin_.SetConfiguration(r.q);
-  Vector6 e = WeightedError(kin_.FramePose(site_), target, w);
+  chain_.SetConfiguration(r.q);
+  Vector6 e = WeightedError(chain_.FramePose(), target, w);
   double lambda = options_.initial_damping;
   // Iterate to a tenth of the tolerances (LM converges quadratically there, so it costs an iteration or two)
   // so that accepted poses sit well inside them; acceptance below uses the tolerances themselves.
@@ -131,7 +131,7 @@ IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& 
       window_start_error = e.norm();
     }
     if (need_jacobian) {
-      const FrameJacobian full = kin_.Jacobian(site_);
+      const FrameJacobian full = chain_.Jacobian();
       J.topRows<3>() = full.topRows<3>().leftCols<kArmDof>();
       J.bottomRows<3>() = w * full.bottomRows<3>().leftCols<kArmDof>();
     }
@@ -154,8 +154,8 @@ IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& 
     JointVector q_new = r.q;
     q_new.head<kArmDof>() += dq;
     q_new = Clamp(q_new);
-    kin_.SetConfiguration(q_new);
-    const Vector6 e_new = WeightedError(kin_.FramePose(site_), target, w);
+    chain_.SetConfiguration(q_new);
+    const Vector6 e_new = WeightedError(chain_.FramePose(), target, w);
     if (e_new.squaredNorm() < e.squaredNorm()) {  // accept: trust the linear model more
       r.q = q_new;
       e = e_new;
@@ -167,8 +167,8 @@ IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& 
       if (lambda > kMaxDamping) break;  // stuck in a local minimum or against the limits
     }
   }
-  kin_.SetConfiguration(r.q);
-  r.error = PoseErrorOf(kin_.FramePose(site_), target);
+  chain_.SetConfiguration(r.q);
+  r.error = PoseErrorOf(chain_.FramePose(), target);
   r.converged = r.error.position_m <= options_.position_tolerance_m && r.error.orientation_rad <= options_.orientation_tolerance_rad;
   return r;
 }

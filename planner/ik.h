@@ -15,6 +15,7 @@
 #include <string>
 
 #include "models/tiago_setup.h"
+#include "sim/chain_kinematics.h"
 #include "sim/collision_query.h"
 #include "sim/kinematics.h"
 
@@ -88,7 +89,8 @@ class IkSolver {
 
   const World& world_;
   IkOptions options_;
-  Kinematics kin_;
+  Kinematics kin_;         // full model: collision checks
+  ChainKinematics chain_;  // grasp-frame chain only: the pose iterations (same numbers, ~4x cheaper)
   CollisionQuery collisions_;
   int site_;
   JointVector lower_, upper_;

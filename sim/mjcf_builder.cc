@@ -1,8 +1,10 @@
 #include "sim/mjcf_builder.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "models/tiago_setup.h"
 
@@ -50,7 +52,15 @@ void EmitJoint(std::ostringstream& out, const Joint& j) {
       << "\" armature=\"" << g.armature << "\"/>\n";
 }
 
-void EmitBody(std::ostringstream& out, const RobotDescription& robot, const Link& link, const Joint* parent_joint) {
+// Which links EmitBody writes, and with which parts.
+struct BodyFilter {
+  const std::set<std::string>* links = nullptr;  // nullptr: every link
+  bool geoms = true;
+  bool Keeps(const std::string& link) const { return !links || links->count(link) > 0; }
+};
+
+void EmitBody(std::ostringstream& out, const RobotDescription& robot, const Link& link, const Joint* parent_joint,
+              const BodyFilter& filter) {
   out << "<body name=\"" << link.name << "\"";
   if (parent_joint) out << " " << PoseAttrs(parent_joint->T_parent_joint);
   out << ">\n";
@@ -59,8 +69,10 @@ void EmitBody(std::ostringstream& out, const RobotDescription& robot, const Link
     out << "<inertial pos=\"0 0 0\" mass=\"" << link.mass_kg << "\" diaginertia=\"" << Vec(link.inertia_diag)
         << "\"/>\n";
   out << "<site name=\"" << link.name << "\" size=\"0.005\" group=\"5\"/>\n";
-  for (const CollisionShape& s : link.shapes) EmitGeom(out, s, link.name);
-  for (const Joint* j : robot.ChildJoints(link.name)) EmitBody(out, robot, *robot.FindLink(j->child_link), j);
+  if (filter.geoms)
+    for (const CollisionShape& s : link.shapes) EmitGeom(out, s, link.name);
+  for (const Joint* j : robot.ChildJoints(link.name))
+    if (filter.Keeps(j->child_link)) EmitBody(out, robot, *robot.FindLink(j->child_link), j, filter);
   out << "</body>\n";
 }
 
@@ -104,11 +116,34 @@ std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string
       << "<worldbody>\n"
       << "<light name=\"sun\" pos=\"0.5 -1.0 3.0\" dir=\"-0.1 0.3 -1\" directional=\"true\" diffuse=\"0.7 0.7 0.7\"/>\n"
       << "<geom name=\"floor\" type=\"plane\" size=\"4 4 0.05\" rgba=\"0.82 0.84 0.86 1\"/>\n";
-  EmitBody(out, robot, *robot.FindLink(robot.root_link), nullptr);
+  EmitBody(out, robot, *robot.FindLink(robot.root_link), nullptr, BodyFilter{});
   out << "</worldbody>\n";
   EmitSelfPairs(out, robot);
   EmitActuators(out, robot);
   out << "</mujoco>\n";
+  return out.str();
+}
+
+std::string BuildFrameChainMjcf(const RobotDescription& robot, const std::string& tip_link) {
+  if (!robot.FindLink(tip_link)) throw std::invalid_argument("robot has no link '" + tip_link + "'");
+  std::set<std::string> chain = {tip_link};
+  for (std::string link = tip_link; link != robot.root_link;) {
+    const auto parent = std::find_if(robot.joints.begin(), robot.joints.end(),
+                                     [&](const Joint& j) { return j.child_link == link; });
+    if (parent == robot.joints.end()) throw std::invalid_argument("link '" + link + "' has no parent joint");
+    link = parent->parent_link;
+    chain.insert(link);
+  }
+  std::ostringstream out;
+  // Massless links on the chain are fine here: the model is never stepped.
+  out << "<mujoco model=\"" << robot.name << "_chain\">\n"
+      << "<compiler angle=\"radian\" autolimits=\"true\" boundmass=\"1e-6\" boundinertia=\"1e-9\"/>\n"
+      << "<worldbody>\n";
+  BodyFilter filter;
+  filter.links = &chain;
+  filter.geoms = false;
+  EmitBody(out, robot, *robot.FindLink(robot.root_link), nullptr, filter);
+  out << "</worldbody>\n</mujoco>\n";
   return out.str();
 }
 

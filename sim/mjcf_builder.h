@@ -19,4 +19,9 @@ namespace switchopt {
 // `scene_file_name` is the name under which World puts the scene MJCF into MuJoCo's virtual file system.
 std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string& scene_file_name);
 
+// MJCF of only the links from the robot's root to `tip_link` (each with its site), with their joints and
+// origins exactly as in BuildRobotSceneMjcf, and no geoms, actuators or scene: a kinematics-only model of
+// one frame's chain (see sim/chain_kinematics.h). Throws std::invalid_argument for an unknown link.
+std::string BuildFrameChainMjcf(const RobotDescription& robot, const std::string& tip_link);
+
 }  // namespace switchopt

@@ -17,6 +17,7 @@ constexpr const char* kSceneVfsName = "scene.xml";
 constexpr const char* kMainVfsName = "robot_scene.xml";
 constexpr int kQueryStack = 250000;  // mjtNums (2 MB): ample for mj_kinematics, mj_comPos, mj_collision
 constexpr int kQueryJmax = 1;         // constraint rows: queries never build constraints
+constexpr int kChainStack = 10000;    // mjtNums: mj_kinematics, mj_comPos and mj_jac of a 12-body chain
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -33,10 +34,11 @@ void AddToVfs(mjVFS* vfs, const char* name, const std::string& text) {
 }
 
 // Compiles the robot MJCF and the scene text together through MuJoCo's virtual file system.
-mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml, const std::string& scene_path) {
+// `what` names the model in errors ("scene '<path>'").
+mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml, const std::string& what) {
   std::unique_ptr<mjVFS> vfs(new mjVFS);  // several MB: never on the stack
   mj_defaultVFS(vfs.get());
-  AddToVfs(vfs.get(), kSceneVfsName, scene_xml);
+  if (!scene_xml.empty()) AddToVfs(vfs.get(), kSceneVfsName, scene_xml);
   AddToVfs(vfs.get(), kMainVfsName, main_xml);
   char error[1000] = "";
   mjModel* m = mj_loadXML(kMainVfsName, vfs.get(), error, sizeof(error));
@@ -44,7 +46,7 @@ mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml,
   if (!m) {
     std::string msg(error);
     std::replace(msg.begin(), msg.end(), '\n', ' ');
-    throw std::runtime_error("cannot load scene '" + scene_path + "': " + msg);
+    throw std::runtime_error("cannot load " + what + ": " + msg);
   }
   return m;
 }
@@ -90,7 +92,8 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   InstallMujocoHandlers();
   const std::string scene_xml = ReadFile(scene_path);
   try {
-    model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, scene_path);
+    model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, "scene '" + scene_path + "'");
+    chain_model_ = CompileModel(BuildFrameChainMjcf(robot_, kGraspFrame), "", "the grasp-frame chain model");
   } catch (const MujocoError& e) {
     throw std::runtime_error("cannot load scene '" + scene_path + "': " + e.what());
   }
@@ -105,6 +108,9 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
   // multiccd (several contacts per convex pair) keeps cylinders standing in physics; a distance query
   // needs only the closest contact of a pair, at a fraction of the cost.
   model_->opt.enableflags &= ~mjENBL_MULTICCD;
+  chain_model_->nstack = kChainStack;  // kinematics only: MuJoCo's default sizes would cost ~2 ms per mjData
+  chain_model_->njmax = kQueryJmax;
+  chain_model_->nconmax = 0;
   IndexPlanningGroup();
   ClassifyGeoms();
   SetStartConfiguration();
@@ -117,6 +123,7 @@ std::unique_ptr<World> World::Load(int scene_id) {
 
 World::~World() {
   if (model_) mj_deleteModel(model_);
+  if (chain_model_) mj_deleteModel(chain_model_);
 }
 
 MjDataPtr World::NewData() const {

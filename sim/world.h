@@ -73,6 +73,10 @@ class World {
   mjModel* NewPhysicsModel() const;
   double query_distance_m() const { return query_distance_m_; }
 
+  // Kinematics-only model of the chain from the robot's root to kGraspFrame (BuildFrameChainMjcf), for
+  // sim/chain_kinematics.h. Same joint names and world frame as model().
+  const mjModel* grasp_chain_model() const { return chain_model_; }
+
  private:
   void IndexPlanningGroup();
   void ClassifyGeoms();
@@ -81,6 +85,7 @@ class World {
   RobotDescription robot_;
   std::string scene_path_;
   mjModel* model_ = nullptr;
+  mjModel* chain_model_ = nullptr;
   std::array<int, kDof> planned_qpos_{};
   std::array<int, kDof> planned_dof_{};
   JointVector lower_, upper_, velocity_;

@@ -19,6 +19,7 @@ endfunction()
 # models/, sim/, scenes/
 switchopt_test(models_test switchopt_sim models_test.cc)
 switchopt_test(kinematics_test switchopt_sim kinematics_test.cc)
+switchopt_test(chain_kinematics_test switchopt_sim chain_kinematics_test.cc)
 switchopt_test(collision_query_test switchopt_sim collision_query_test.cc)
 switchopt_test(query_pairs_test switchopt_sim query_pairs_test.cc)
 switchopt_test(primitive_distance_test switchopt_sim primitive_distance_test.cc)

@@ -1,0 +1,56 @@
+#include "sim/chain_kinematics.h"
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+
+namespace switchopt {
+
+ChainKinematics::ChainKinematics(const World& world)
+    : model_(world.grasp_chain_model()), data_(mj_makeData(model_)) {
+  site_ = mj_name2id(model_, mjOBJ_SITE, kGraspFrame);
+  if (site_ < 0) throw std::runtime_error(std::string("grasp chain model has no frame ") + kGraspFrame);
+  const auto& names = PlanningJointNames();
+  for (int i = 0; i < kDof; ++i) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
+    qpos_[i] = j < 0 ? -1 : model_->jnt_qposadr[j];
+    dof_[i] = j < 0 ? -1 : model_->jnt_dofadr[j];
+  }
+  jacp_.resize(3 * model_->nv);
+  jacr_.resize(3 * model_->nv);
+  SetConfiguration(StartConfiguration());
+}
+
+void ChainKinematics::SetConfiguration(const JointVector& q) {
+  for (int i = 0; i < kDof; ++i)
+    if (qpos_[i] >= 0) data_->qpos[qpos_[i]] = q[i];
+  mj_kinematics(model_, data_.get());
+  com_valid_ = false;
+}
+
+Pose ChainKinematics::FramePose() const {
+  Pose p;
+  p.position = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site_);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->site_xmat + 9 * site_);
+  p.rotation = Eigen::Quaterniond(Eigen::Matrix3d(R)).normalized();
+  return p;
+}
+
+FrameJacobian ChainKinematics::Jacobian() const {
+  if (!com_valid_) {
+    mj_comPos(model_, data_.get());  // cdof and subtree_com: needed by mj_jac
+    com_valid_ = true;
+  }
+  mj_jacSite(model_, data_.get(), jacp_.data(), jacr_.data(), site_);
+  const int nv = model_->nv;
+  FrameJacobian J = FrameJacobian::Zero();
+  for (int c = 0; c < kDof; ++c) {
+    if (dof_[c] < 0) continue;
+    for (int r = 0; r < 3; ++r) {
+      J(r, c) = jacp_[r * nv + dof_[c]];
+      J(r + 3, c) = jacr_[r * nv + dof_[c]];
+    }
+  }
+  return J;
+}
+
+}  // namespace switchopt
