@@ -5,6 +5,7 @@
 #include <random>
 
 #include "sim/chain_kinematics.h"
+#include "sim/mjcf_builder.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -33,6 +34,15 @@ TEST(ChainKinematics, MatchesTheFullModel) {
   EXPECT_EQ(chain.Jacobian().rightCols<kDof - kArmDof>().cwiseAbs().maxCoeff(), 0.0);
   EXPECT_LT(world.grasp_chain_model()->nbody, world.model()->nbody / 2);
   EXPECT_EQ(world.grasp_chain_model()->ngeom, 0);
+}
+
+TEST(ChainKinematics, UnknownTipLinkIsAnInvalidArgument) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  EXPECT_THROW(BuildFrameChainMjcf(robot, "no_such_link"), std::invalid_argument);
+  const std::string chain = BuildFrameChainMjcf(robot, kGraspFrame);
+  EXPECT_NE(chain.find("arm_right_7_link"), std::string::npos);
+  EXPECT_EQ(chain.find("arm_left_1_link"), std::string::npos);
+  EXPECT_EQ(chain.find("<geom"), std::string::npos);
 }
 
 }  // namespace
