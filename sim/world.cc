@@ -90,7 +90,19 @@ std::string ScenePath(int scene_id) {
 
 World::World(const RobotDescription& robot, const std::string& scene_path) : robot_(robot), scene_path_(scene_path) {
   InstallMujocoHandlers();
-  const std::string scene_xml = ReadFile(scene_path);
+  try {
+    Build();
+  } catch (...) {
+    // A constructor that throws never runs the destructor: free what Build compiled.
+    if (model_) mj_deleteModel(model_);
+    if (chain_model_) mj_deleteModel(chain_model_);
+    throw;
+  }
+}
+
+void World::Build() {
+  const std::string scene_xml = ReadFile(scene_path_);
+  const std::string& scene_path = scene_path_;
   try {
     model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, "scene '" + scene_path + "'");
     chain_model_ = CompileModel(BuildFrameChainMjcf(robot_, kGraspFrame), "", "the grasp-frame chain model");

@@ -78,6 +78,7 @@ class World {
   const mjModel* grasp_chain_model() const { return chain_model_; }
 
  private:
+  void Build();  // the constructor's work: compile both models, index and classify
   void IndexPlanningGroup();
   void ClassifyGeoms();
   void SetStartConfiguration();

@@ -118,6 +118,22 @@ TEST(World, MalformedSceneFileIsOneLineError) {
   }
 }
 
+// A scene that compiles but lacks the table fails after both models exist (under LeakSanitizer this also
+// checks that they are freed).
+TEST(World, SceneWithoutTableIsOneLineError) {
+  const std::string path = "/tmp/switchopt_test_no_table.xml";
+  std::ofstream(path) << "<mujoco><worldbody><body name='shelf'><geom type='box' size='0.1 0.1 0.1'/></body>"
+                         "</worldbody></mujoco>";
+  try {
+    World world(LoadRobotDescription(DefaultUrdfPath()), path);
+    FAIL() << "accepted a scene without a table";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("table"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
 TEST(World, MissingSceneFileAndUnknownScene) {
   EXPECT_THROW(World(LoadRobotDescription(DefaultUrdfPath()), "/nonexistent/scene.xml"), std::runtime_error);
   EXPECT_THROW(ScenePath(123456), std::invalid_argument);
