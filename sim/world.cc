@@ -33,8 +33,8 @@ void AddToVfs(mjVFS* vfs, const char* name, const std::string& text) {
   std::memcpy(vfs->filedata[mj_findFileVFS(vfs, name)], text.data(), text.size());
 }
 
-// Compiles the robot MJCF and the scene text together through MuJoCo's virtual file system.
-// `what` names the model in errors ("scene '<path>'").
+// Compiles an MJCF and the scene text it includes (none when empty) through MuJoCo's virtual file
+// system. `what` names the model in errors ("scene '<path>'").
 mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml, const std::string& what) {
   std::unique_ptr<mjVFS> vfs(new mjVFS);  // several MB: never on the stack
   mj_defaultVFS(vfs.get());
