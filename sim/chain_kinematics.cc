@@ -1,6 +1,5 @@
 #include "sim/chain_kinematics.h"
 
-#include <Eigen/Geometry>
 #include <stdexcept>
 
 namespace switchopt {
@@ -27,30 +26,14 @@ void ChainKinematics::SetConfiguration(const JointVector& q) {
   com_valid_ = false;
 }
 
-Pose ChainKinematics::FramePose() const {
-  Pose p;
-  p.position = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site_);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->site_xmat + 9 * site_);
-  p.rotation = Eigen::Quaterniond(Eigen::Matrix3d(R)).normalized();
-  return p;
-}
+Pose ChainKinematics::FramePose() const { return SitePose(data_.get(), site_); }
 
 FrameJacobian ChainKinematics::Jacobian() const {
   if (!com_valid_) {
     mj_comPos(model_, data_.get());  // cdof and subtree_com: needed by mj_jac
     com_valid_ = true;
   }
-  mj_jacSite(model_, data_.get(), jacp_.data(), jacr_.data(), site_);
-  const int nv = model_->nv;
-  FrameJacobian J = FrameJacobian::Zero();
-  for (int c = 0; c < kDof; ++c) {
-    if (dof_[c] < 0) continue;
-    for (int r = 0; r < 3; ++r) {
-      J(r, c) = jacp_[r * nv + dof_[c]];
-      J(r + 3, c) = jacr_[r * nv + dof_[c]];
-    }
-  }
-  return J;
+  return PlanningSiteJacobian(model_, data_.get(), site_, dof_, &jacp_, &jacr_);
 }
 
 }  // namespace switchopt

@@ -36,26 +36,34 @@ void Kinematics::EnsureJacobianData() const {
   com_valid_ = true;
 }
 
-Pose Kinematics::FramePose(int site) const {
+Pose SitePose(const mjData* d, int site) {
   Pose p;
-  p.position = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->site_xmat + 9 * site);
+  p.position = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * site);
   p.rotation = Eigen::Quaterniond(Eigen::Matrix3d(R)).normalized();
   return p;
 }
 
+FrameJacobian PlanningSiteJacobian(const mjModel* m, mjData* d, int site, const std::array<int, kDof>& dof,
+                                   std::vector<double>* jacp, std::vector<double>* jacr) {
+  mj_jacSite(m, d, jacp->data(), jacr->data(), site);
+  const int nv = m->nv;
+  FrameJacobian J = FrameJacobian::Zero();
+  for (int c = 0; c < kDof; ++c) {
+    if (dof[c] < 0) continue;
+    for (int r = 0; r < 3; ++r) {
+      J(r, c) = (*jacp)[r * nv + dof[c]];
+      J(r + 3, c) = (*jacr)[r * nv + dof[c]];
+    }
+  }
+  return J;
+}
+
+Pose Kinematics::FramePose(int site) const { return SitePose(data_.get(), site); }
+
 FrameJacobian Kinematics::Jacobian(int site) const {
   EnsureJacobianData();
-  mj_jacSite(world_.model(), data_.get(), jacp_.data(), jacr_.data(), site);
-  const int nv = world_.model()->nv;
-  FrameJacobian J;
-  const auto& dof = world_.planned_dof();
-  for (int c = 0; c < kDof; ++c)
-    for (int r = 0; r < 3; ++r) {
-      J(r, c) = jacp_[r * nv + dof[c]];
-      J(r + 3, c) = jacr_[r * nv + dof[c]];
-    }
-  return J;
+  return PlanningSiteJacobian(world_.model(), data_.get(), site, world_.planned_dof(), &jacp_, &jacr_);
 }
 
 Eigen::Matrix<double, 3, kDof> Kinematics::PointJacobian(int body, const Eigen::Vector3d& p_world) const {

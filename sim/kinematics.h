@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <vector>
 
 #include "models/robot_description.h"
 #include "sim/world.h"
@@ -19,6 +21,13 @@ using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
 // angular part the rotation vector of R_target R^T (rad). What damped-least-squares IK steps reduce.
 Eigen::Matrix<double, 6, 1> PoseErrorTwist(const Pose& T, const Eigen::Vector3d& p_target,
                                            const Eigen::Matrix3d& R_target);
+
+// Shared by Kinematics and ChainKinematics. The pose of a site of d (world frame), and the site's
+// Jacobian columns of the planning joints: dof[c] is planning joint c's dof address in m, < 0 for a joint
+// m lacks (its column is zero). mj_kinematics and mj_comPos must be current; jacp/jacr: 3 x nv scratch.
+Pose SitePose(const mjData* d, int site);
+FrameJacobian PlanningSiteJacobian(const mjModel* m, mjData* d, int site, const std::array<int, kDof>& dof,
+                                   std::vector<double>* jacp, std::vector<double>* jacr);
 
 class Kinematics {
  public:
