@@ -7,6 +7,34 @@
 #include "planner/linearized_residuals.h"
 
 namespace switchopt {
+namespace {
+
+// SqpOptions::subproblem_line_search's names; false for any other.
+bool LineSearchType(const std::string& name, ceres::LineSearchInterpolationType* type) {
+  if (name == "bisection") *type = ceres::BISECTION;
+  else if (name == "quadratic") *type = ceres::QUADRATIC;
+  else if (name == "cubic") *type = ceres::CUBIC;
+  else return false;
+  return true;
+}
+
+// The Ceres settings of every subproblem solve (fixed per solver).
+ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
+  ceres::Solver::Options opts;
+  opts.minimizer_type = ceres::TRUST_REGION;
+  opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;  // the normal equations are block-tridiagonal
+  opts.max_num_iterations = o.subproblem_iterations;
+  opts.num_threads = 1;
+  opts.logging_type = ceres::SILENT;
+  opts.function_tolerance = 1e-10;
+  opts.gradient_tolerance = 1e-12;
+  opts.parameter_tolerance = 1e-10;
+  LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
+  return opts;
+}
+
+}  // namespace
 
 std::string SqpOptions::Validate() const {
   if (!(initial_trust_box > 0 && min_trust_box > 0 && min_trust_box < initial_trust_box &&
@@ -20,7 +48,7 @@ std::string SqpOptions::Validate() const {
     return "penalty settings must satisfy initial_penalty > 0, increase ratio > 1, increases >= 0";
   if (!(constraint_tolerance_m >= 0)) return "constraint_tolerance_m must be >= 0";
   if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
-  if (subproblem_line_search != "bisection" && subproblem_line_search != "quadratic" && subproblem_line_search != "cubic")
+  if (ceres::LineSearchInterpolationType t; !LineSearchType(subproblem_line_search, &t))
     return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
   if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
     return "stagnation_window >= 1, stagnation_rel >= 0 and max_steps >= 1 are required";
@@ -59,6 +87,7 @@ SqpSolver::SqpSolver(const World& world, const ProblemOptions& problem, const Sq
     : world_(world), problem_(problem), options_(options), evaluator_(world, problem, target_object) {
   if (const std::string e = problem.Validate(); !e.empty()) throw std::invalid_argument("problem options: " + e);
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("SQP options: " + e);
+  ceres_options_ = SubproblemSolverOptions(options_);
 }
 
 void SqpSolver::Init(const GraspTarget& target, const Trajectory& x0) {
@@ -190,21 +219,8 @@ double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
       sub->problem.SetParameterUpperBound(sub->x[i].data(), k, std::min(sub->upper[i][k], sub->x0[i][k] + trust_box_));
     }
   }
-  ceres::Solver::Options opts;
-  opts.minimizer_type = ceres::TRUST_REGION;
-  opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;  // the normal equations are block-tridiagonal
-  opts.max_num_iterations = options_.subproblem_iterations;
-  opts.num_threads = 1;
-  opts.logging_type = ceres::SILENT;
-  opts.function_tolerance = 1e-10;
-  opts.gradient_tolerance = 1e-12;
-  opts.parameter_tolerance = 1e-10;
-  opts.line_search_interpolation_type = options_.subproblem_line_search == "bisection" ? ceres::BISECTION
-                                      : options_.subproblem_line_search == "quadratic" ? ceres::QUADRATIC
-                                                                                        : ceres::CUBIC;
   ceres::Solver::Summary summary;
-  ceres::Solve(opts, &sub->problem, &summary);
+  ceres::Solve(ceres_options_, &sub->problem, &summary);
   *x_new = sub->x;
   // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
   // squared linearized hinges).

@@ -122,6 +122,7 @@ class SqpSolver {
   const World& world_;
   ProblemOptions problem_;
   SqpOptions options_;
+  ceres::Solver::Options ceres_options_;  // from options_, once
   TrajectoryEvaluator evaluator_;
   GraspTarget target_;
   Trajectory x_;
