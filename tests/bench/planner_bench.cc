@@ -8,6 +8,7 @@
 #include "planner/grasp_generator.h"
 #include "planner/ik_cache.h"
 #include "planner/sqp_solver.h"
+#include "planner/switchopt_rules.h"
 #include "planner/trial.h"
 
 namespace switchopt {
@@ -57,15 +58,19 @@ void BM_CandidateScoring(benchmark::State& state) {
   solver.Init(current.target, InterpolateSeed(problem, StartConfiguration(), current.q_standoff, current.q_grasp,
                                               current.target.opening_m));
   for (int i = 0; i < 12; ++i) solver.Step();
+  // SwitchOpt's defaults with b_cold before it is measured, and a fixed editable tail of s_t = 29 (every
+  // waypoint but q_0; ShrinkingTail would give 28 at t = 12), so H = 29.
+  const SwitchOptOptions o;
+  const int s_t = problem.num_waypoints - 1;
   CandidateScoring scoring;
-  scoring.first_free = 1;  // s_t = 29 at t = 12: every waypoint but q_0 is editable
-  scoring.cold_factor = std::exp(-0.1 * 29);
-  scoring.switch_cost = 0.05 * 29 / 30;
-  scoring.rho_tail = 1e-3;
-  scoring.rho_ik = 1e-2;
+  scoring.first_free = problem.num_waypoints - s_t;
+  scoring.cold_factor = std::exp(o.b_cold_initial * HorizonFromTail(s_t, o));
+  scoring.switch_cost = o.lambda_sw * s_t / problem.num_waypoints;
+  scoring.rho_tail = o.rho_tail;
+  scoring.rho_ik = o.rho_ik;
   scoring.q_ik_current = current.q_grasp;
   const double m = solver.merit();
-  const double cutoff = exact_argmin ? INFINITY : m - std::max(1e-3, 8e-3 * m);
+  const double cutoff = exact_argmin ? INFINITY : m - SwitchThreshold(m, o);
   CandidateEvaluator evaluator(*world, problem, "004_sugar_box", 1);
   int evaluations = 0, decisions = 0;
   for (auto _ : state) {
