@@ -1,6 +1,5 @@
 #include "sim/collision_query.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "sim/primitive_distance.h"
