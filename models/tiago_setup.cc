@@ -2,14 +2,6 @@
 
 namespace switchopt {
 
-const std::vector<std::string>& PlanningJointNames() {
-  static const std::vector<std::string> names = {
-      "torso_lift_joint",  "arm_right_1_joint", "arm_right_2_joint", "arm_right_3_joint",
-      "arm_right_4_joint", "arm_right_5_joint", "arm_right_6_joint", "arm_right_7_joint",
-      "gripper_right_right_finger_joint", "gripper_right_left_finger_joint"};
-  return names;
-}
-
 const std::map<std::string, double>& StartJointPositions() {
   // PAL play_motion `home`, final point (facts tiago_dual.md §9): the same numbers for both arms.
   static const std::map<std::string, double> start = [] {
@@ -29,15 +21,14 @@ const std::map<std::string, double>& StartJointPositions() {
   return start;
 }
 
-JointVector StartConfiguration() {
+JointVector StartConfiguration(const PlanningGroup& group) {
   JointVector q;
-  const auto& names = PlanningJointNames();
-  for (int i = 0; i < kDof; ++i) q[i] = StartJointPositions().at(names[i]);
+  for (int i = 0; i < kDof; ++i) q[i] = StartJointPositions().at(group.joint_names[i]);
   return q;
 }
 
-JointVector OfferConfiguration() {
-  JointVector q = StartConfiguration();
+JointVector OfferConfiguration(const PlanningGroup& group) {
+  JointVector q = StartConfiguration(group);
   const double offer[7] = {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0};
   for (int k = 0; k < 7; ++k) q[1 + k] = offer[k];
   return q;
@@ -46,31 +37,6 @@ JointVector OfferConfiguration() {
 }  // namespace switchopt
 
 namespace switchopt {
-
-const std::vector<SelfCollisionRule>& SelfCollisionRules() {
-  static const std::vector<SelfCollisionRule> rules = [] {
-    const std::vector<std::string> right_distal = {
-        "arm_right_3_link", "arm_right_4_link", "arm_right_5_link", "arm_right_6_link", "arm_right_tool_link",
-        "gripper_right_link", "gripper_right_right_finger_link", "gripper_right_left_finger_link"};
-    std::vector<std::string> body = {"base_link", "torso_fixed_link", "torso_fixed_column_link",
-                                     "torso_lift_link", "head_1_link", "head_2_link", "gripper_left_link",
-                                     "arm_left_tool_link", "gripper_left_right_finger_link",
-                                     "gripper_left_left_finger_link"};
-    for (int k = 1; k <= 6; ++k) body.push_back("arm_left_" + std::to_string(k) + "_link");
-    // arm_3 and arm_4 are too close along the chain to reach the shoulder links 1-2.
-    const std::vector<std::string> wrist = {"arm_right_5_link", "arm_right_6_link", "arm_right_tool_link",
-                                            "gripper_right_link", "gripper_right_right_finger_link",
-                                            "gripper_right_left_finger_link"};
-    return std::vector<SelfCollisionRule>{{right_distal, body}, {wrist, {"arm_right_1_link", "arm_right_2_link"}}};
-  }();
-  return rules;
-}
-
-const std::vector<std::string>& GripperLinks() {
-  static const std::vector<std::string> links = {"gripper_right_link", "gripper_right_right_finger_link",
-                                                 "gripper_right_left_finger_link"};
-  return links;
-}
 
 ServoGains ServoGainsFor(const std::string& joint_name) {
   // Stiffness from the published MuJoCo Menagerie TIAGo++ actuators; damping from the PAL URDF (ROS 2).

@@ -108,7 +108,7 @@ Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& y) {
 class GraspFilter {
  public:
   GraspFilter(const World& world, int target_body, const GraspGeneratorOptions& o)
-      : gripper_(world.robot()), closed_(gripper_.Capsules(0.0)), solids_(SceneSolids(world)), target_body_(target_body), o_(o),
+      : gripper_(world.robot(), world.group()), closed_(gripper_.Capsules(0.0)), solids_(SceneSolids(world)), target_body_(target_body), o_(o),
         table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
     for (const Solid& s : solids_)
       if (s.body == target_body_) parts_.push_back(&s);

@@ -100,7 +100,7 @@ std::string GraspSetToJson(const GraspSet& set) {
   const json frames = {
       {"world", "base_footprint of the TIAGo++ (x toward the table, z up)"},
       {"object", "the object's body frame in the scene file"},
-      {"grasp", "gripper_right_grasping_frame: x approach, y finger closing axis, z pad width; pads x in "
+      {"grasp", "gripper_<side>_grasping_frame (either arm): x approach, y finger closing axis, z pad width; pads x in "
                 "[-0.010, 0.100], palm face x = -0.022"},
       {"standoff", "T_grasp * Trans(-standoff_m, 0, 0), fingers closed"},
       {"units", "metres; quaternions w, x, y, z"}};

@@ -11,7 +11,7 @@
 //                  "T_object_grasp": {"position": [...], "quaternion_wxyz": [...]},
 //                  "T_world_grasp":  {"position": [...], "quaternion_wxyz": [...]}}, ... ]
 //   }
-// world = base_footprint; object = the object's body frame; grasp = kGraspFrame (x approach, y closing
+// world = base_footprint; object = the object's body frame; grasp = gripper_<side>_grasping_frame (x approach, y closing
 // axis, z pad width). T_object_grasp is authoritative; T_world_grasp (= T_world_object · T_object_grasp)
 // is written for other tools and checked on reading.
 #pragma once

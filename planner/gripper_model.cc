@@ -30,15 +30,15 @@ std::map<std::string, Pose> LinkPoses(const RobotDescription& robot, const std::
 
 }  // namespace
 
-GripperModel::GripperModel(const RobotDescription& robot) {
-  const auto& names = PlanningJointNames();
+GripperModel::GripperModel(const RobotDescription& robot, const PlanningGroup& group) : group_(group) {
+  const auto& names = group.joint_names;
   for (int i = kFingerIndex0; i < kDof; ++i) {
     const Joint* j = robot.FindJoint(names[i]);
     if (!j) throw std::runtime_error("robot description has no finger joint '" + names[i] + "'");
     max_travel_m_ = i == kFingerIndex0 ? j->upper : std::min(max_travel_m_, j->upper);
   }
   if (!(max_travel_m_ > 0)) throw std::runtime_error("the finger joints have no travel");
-  if (!robot.FindLink(kGraspFrame)) throw std::runtime_error(std::string("robot description has no ") + kGraspFrame);
+  if (!robot.FindLink(group.grasp_frame)) throw std::runtime_error("robot description has no " + group.grasp_frame);
   closed_ = CapsulesAt(robot, 0.0);
   open_ = CapsulesAt(robot, max_travel_m_);
   const std::vector<Capsule>& caps = closed_;
@@ -71,13 +71,13 @@ std::vector<Capsule> GripperModel::Capsules(double finger_travel_m) const {
 }
 
 std::vector<Capsule> GripperModel::CapsulesAt(const RobotDescription& robot, double finger_travel_m) const {
-  const auto& names = PlanningJointNames();
+  const auto& names = group_.joint_names;
   std::map<std::string, double> q;
   for (int i = kFingerIndex0; i < kDof; ++i) q[names[i]] = finger_travel_m;
   const auto T = LinkPoses(robot, q);
-  const Pose T_grasp_root = Inverse(T.at(kGraspFrame));
+  const Pose T_grasp_root = Inverse(T.at(group_.grasp_frame));
   std::vector<Capsule> out;
-  for (const std::string& link_name : GripperLinks()) {
+  for (const std::string& link_name : group_.gripper_links) {
     const Link* link = robot.FindLink(link_name);
     if (!link || !T.count(link_name)) throw std::runtime_error("robot description has no gripper link '" + link_name + "'");
     const Pose T_grasp_link = Compose(T_grasp_root, T.at(link_name));

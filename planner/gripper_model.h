@@ -1,13 +1,15 @@
-// GripperModel: the right PAL gripper's collision capsules (palm and fingers) expressed in the grasping
+// GripperModel: one PAL gripper's collision capsules (palm and fingers) expressed in the grasping
 // frame, read from the robot description so they always match the URDF the planner collides with.
 //
-// Frame: kGraspFrame (x approach, y closing axis, z pad width). Units: metres.
+// Frame: the group's grasping frame (x approach, y closing axis, z pad width). Units: metres. Both
+// grippers are identical, so either arm's model gives the same capsules.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "models/planning_group.h"
 #include "models/robot_description.h"
 
 namespace switchopt {
@@ -22,7 +24,7 @@ class GripperModel {
  public:
   // Throws std::runtime_error if the description lacks the gripper links, its finger joints or the grasp
   // frame, or if a gripper link carries a shape other than a capsule.
-  explicit GripperModel(const RobotDescription& robot);
+  GripperModel(const RobotDescription& robot, const PlanningGroup& group);
 
   // All capsules with each finger at `finger_travel_m` (gap between the pads' inner faces = 2 x travel).
   // Throws std::invalid_argument outside [0, max_opening_m() / 2].
@@ -41,6 +43,7 @@ class GripperModel {
   std::vector<Capsule> CapsulesAt(const RobotDescription& robot, double finger_travel_m) const;
 
   // The fingers are prismatic, so capsules move linearly with the travel: kept at both ends of the range.
+  const PlanningGroup& group_;
   std::vector<Capsule> closed_, open_;
   double max_travel_m_ = 0.0;
   double pad_x_min_ = 0, pad_x_max_ = 0, pad_z_min_ = 0, pad_z_max_ = 0, palm_face_x_ = 0;

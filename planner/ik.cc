@@ -75,22 +75,23 @@ PoseError PoseErrorOf(const Pose& T_world_frame, const Pose& T_world_target) {
 IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
                    const IkOptions& options)
     : world_(world), options_(options), kin_(world), chain_(world), collisions_(world, margins, target_object),
-      site_(world.FrameSite(kGraspFrame)), lower_(world.lower_limits()), upper_(world.upper_limits()) {
+      site_(world.FrameSite(world.grasp_frame())), lower_(world.lower_limits()), upper_(world.upper_limits()) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("IK options: " + why);
   if (const std::string why = margins.Validate(); !why.empty()) throw std::invalid_argument("collision margins: " + why);
   // Reach bound: body origins lie on their joints' axes (URDF: joint frame = child frame), so the distance
   // between consecutive origins along the chain never changes; their sum bounds the reach.
   const mjModel* m = world.model();
-  const int shoulder = mj_name2id(m, mjOBJ_BODY, "arm_right_1_link");
-  if (shoulder < 0) throw std::runtime_error("robot model has no body arm_right_1_link");
+  const std::string& shoulder_link = world.group().shoulder_link;
+  const int shoulder = mj_name2id(m, mjOBJ_BODY, shoulder_link.c_str());
+  if (shoulder < 0) throw std::runtime_error("robot model has no body " + shoulder_link);
   const mjData* d = kin_.data();
   int b = m->site_bodyid[site_];
   reach_m_ = (Eigen::Vector3d(d->site_xpos + 3 * site_) - Eigen::Vector3d(d->xpos + 3 * b)).norm();
   for (; b != shoulder; b = m->body_parentid[b]) {
-    if (b <= 0) throw std::runtime_error("kGraspFrame is not below arm_right_1_link");
+    if (b <= 0) throw std::runtime_error(world.grasp_frame() + " is not below " + shoulder_link);
     reach_m_ += (Eigen::Vector3d(d->xpos + 3 * b) - Eigen::Vector3d(d->xpos + 3 * m->body_parentid[b])).norm();
   }
-  JointVector q = StartConfiguration();
+  JointVector q = world.start_configuration();
   q[0] = lower_[0];
   kin_.SetConfiguration(q);
   shoulder_low_ = Eigen::Vector3d(d->xpos + 3 * shoulder);
@@ -226,7 +227,7 @@ IkSolution IkSolver::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_s
   int unconverged = 0;
   std::string grasp_collision, standoff_failure;
   for (int s = 0; s < options_.seeds; ++s) {
-    JointVector seed = StartConfiguration();
+    JointVector seed = world_.start_configuration();
     if (s > 0)
       for (int i = 0; i < kArmDof; ++i) seed[i] = Uniform(rng, lower_[i], upper_[i]);
     seed.tail<kDof - kArmDof>().setConstant(travel);

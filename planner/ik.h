@@ -1,4 +1,4 @@
-// Grasp IK: joint configurations of the torso + right arm (kArmDof = 8) that put kGraspFrame at a grasp
+// Grasp IK: joint configurations of the torso + the World's arm (kArmDof = 8) that put its grasping frame at a grasp
 // pose and at its standoff pose, within joint limits and free of collisions.
 //
 // Method: Levenberg-Marquardt on the 6-D pose error (position in m; orientation as the world-frame
@@ -22,7 +22,7 @@
 namespace switchopt {
 
 struct IkOptions {
-  double position_tolerance_m = 1e-3;           // accepted position error of kGraspFrame
+  double position_tolerance_m = 1e-3;           // accepted position error of the grasping frame
   double orientation_tolerance_rad = 0.00872665;  // accepted orientation error (0.5°)
   int max_iterations = 80;                      // LM iterations per seed
   int seeds = 8;                                // start configuration + (seeds - 1) random ones
@@ -68,7 +68,7 @@ class IkSolver {
     PoseError error;
     int iterations = 0;
   };
-  // Pose IK of kGraspFrame from `seed` (finger joints kept from the seed; clamped into the limits).
+  // Pose IK of the grasping frame from `seed` (finger joints kept from the seed; clamped into the limits).
   PoseResult SolvePose(const Pose& T_world_target, const JointVector& seed);
 
   // Grasp + standoff IK as described above. Random seeds derive from `seed_key` only.
@@ -76,8 +76,8 @@ class IkSolver {
 
   // "" if q violates no safety margin (CollisionQuery: violation > 0), else a one-line description.
   std::string CollisionAt(const JointVector& q);
-  // Quick exact test: no configuration within the torso range can bring kGraspFrame to `p_world` (the
-  // summed link lengths from arm_right_1 to the frame cannot span the distance).
+  // Quick exact test: no configuration within the torso range can bring the grasping frame to `p_world` (the
+  // summed link lengths from the shoulder to the frame cannot span the distance).
   bool OutOfReach(const Eigen::Vector3d& p_world) const;
 
   const IkOptions& options() const { return options_; }
@@ -94,7 +94,7 @@ class IkSolver {
   CollisionQuery collisions_;
   int site_;
   JointVector lower_, upper_;
-  Eigen::Vector3d shoulder_low_, shoulder_high_;  // arm_right_1 origin at the torso's limits
+  Eigen::Vector3d shoulder_low_, shoulder_high_;  // shoulder (arm_<side>_1) origin at the torso's limits
   double reach_m_ = 0.0;
   std::vector<ContactPair> pairs_;  // scratch
 };

@@ -10,7 +10,7 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
   out.min_distance_m = evaluator.options().query_distance_m;
   Kinematics& kin = evaluator.kinematics();
   const World& world = evaluator.world();
-  const int site = world.FrameSite(kGraspFrame);
+  const int site = world.FrameSite(world.grasp_frame());
   std::vector<ContactPair> pairs;
   for (size_t i = 0; i + 1 < x.size(); ++i) {
     kin.SetConfiguration(x[i]);

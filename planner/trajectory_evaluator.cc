@@ -21,7 +21,7 @@ TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOption
       kin_(world),
       approach_query_(world, ApproachMargins(options.margins), target_object),
       grasp_query_(world, options.margins, target_object),
-      grasp_site_(world.FrameSite(kGraspFrame)),
+      grasp_site_(world.FrameSite(world.grasp_frame())),
       cache_(options.num_waypoints) {
   for (int i = 0; i + 1 < options.num_waypoints; ++i) AddSegmentSample(i, 0.5);
   if (std::abs(world.query_distance_m() - options.query_distance_m) > 1e-12)

@@ -42,7 +42,7 @@ GraspTarget TrialContext::Target(int candidate) const {
 
 Trajectory TrialContext::Seed(int candidate) {
   const IkSolution& s = ik.Get(candidate);
-  return InterpolateSeed(options.problem, StartConfiguration(), s.q_standoff, s.q_grasp, grasps.grasps[candidate].opening_m);
+  return InterpolateSeed(options.problem, world.start_configuration(), s.q_standoff, s.q_grasp, grasps.grasps[candidate].opening_m);
 }
 
 int TrialContext::threads() const {

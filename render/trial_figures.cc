@@ -134,7 +134,7 @@ void WritePlanImage(const World& world, const std::vector<JointVector>& initial_
                     const PlanImageOptions& options) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("WritePlanImage: " + e);
   Kinematics kin(world);
-  const int site = world.FrameSite(kGraspFrame);
+  const int site = world.FrameSite(world.grasp_frame());
   // Paths first: overlays that do not fit into the scene are dropped from the end, so a huge grasp set
   // loses markers, never the paths.
   std::vector<Overlay> overlays;

@@ -6,9 +6,9 @@ namespace switchopt {
 
 ChainKinematics::ChainKinematics(const World& world)
     : model_(world.grasp_chain_model()), data_(mj_makeData(model_)) {
-  site_ = mj_name2id(model_, mjOBJ_SITE, kGraspFrame);
-  if (site_ < 0) throw std::runtime_error(std::string("grasp chain model has no frame ") + kGraspFrame);
-  const auto& names = PlanningJointNames();
+  site_ = mj_name2id(model_, mjOBJ_SITE, world.grasp_frame().c_str());
+  if (site_ < 0) throw std::runtime_error("grasp chain model has no frame " + world.grasp_frame());
+  const auto& names = world.group().joint_names;
   for (int i = 0; i < kDof; ++i) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
     qpos_[i] = j < 0 ? -1 : model_->jnt_qposadr[j];
@@ -16,7 +16,7 @@ ChainKinematics::ChainKinematics(const World& world)
   }
   jacp_.resize(3 * model_->nv);
   jacr_.resize(3 * model_->nv);
-  SetConfiguration(StartConfiguration());
+  SetConfiguration(world.start_configuration());
 }
 
 void ChainKinematics::SetConfiguration(const JointVector& q) {

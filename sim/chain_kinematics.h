@@ -1,4 +1,4 @@
-// ChainKinematics: pose and Jacobian of the grasping frame (kGraspFrame) through a MuJoCo model of only
+// ChainKinematics: pose and Jacobian of the planning group's grasping frame (World::grasp_frame) through a MuJoCo model of only
 // the links from the robot's root to that frame (World::grasp_chain_model, BuildFrameChainMjcf): the
 // World's joints and origins without the other arm, the head, any geom or the scene. Results agree with
 // Kinematics on the full model to rounding (tested), at a fraction of mj_kinematics' cost (~12 of 44

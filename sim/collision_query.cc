@@ -17,7 +17,7 @@ CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margi
   if (!target_object.empty()) target_body_ = world.ObjectBody(target_object);
   const mjModel* m = world.model();
   is_gripper_geom_.assign(m->ngeom, false);
-  for (const std::string& link : GripperLinks()) {
+  for (const std::string& link : world.group().gripper_links) {
     const int body = mj_name2id(m, mjOBJ_BODY, link.c_str());
     for (int g = 0; g < m->ngeom; ++g)
       if (body >= 0 && m->geom_bodyid[g] == body) is_gripper_geom_[g] = true;

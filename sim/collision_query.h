@@ -22,9 +22,9 @@ namespace switchopt {
 struct CollisionMargins {
   double environment_m = 0.01;     // arm links vs table, floor and objects (the target included)
   double self_m = 0.01;            // robot vs robot
-  double gripper_environment_m = 0.005; // right palm and fingers vs table and non-target objects: flat
+  double gripper_environment_m = 0.005; // the group's palm and fingers vs table and non-target objects: flat
                                         // objects are grasped with the fingertips a few mm above the table
-  double gripper_target_m = 0.002; // right palm and fingers vs the target object: grasping means nearly touching
+  double gripper_target_m = 0.002; // the group's palm and fingers vs the target object: grasping means nearly touching
   std::string Validate() const;    // "" if valid, else a one-line reason
 };
 

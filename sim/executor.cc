@@ -16,7 +16,6 @@
 namespace switchopt {
 namespace {
 
-constexpr const char* kFingerLinks[2] = {"gripper_right_right_finger_link", "gripper_right_left_finger_link"};
 constexpr double kMaxFingerOpeningM = 0.09;  // both fingers at their 0.045 stop
 // Cartesian tracking error needs two FK evaluations; every 5 steps (10 ms at the default timestep)
 // resolves the error's time course well and keeps the cost off the physics loop.
@@ -58,7 +57,7 @@ JointVector DlsStep(Kinematics& kin, int site, const Eigen::Vector3d& p, const E
 // Waypoints that move the grasping frame lift_m straight up at constant orientation, starting at q0.
 std::vector<JointVector> LiftWaypoints(const World& world, const JointVector& q0, double lift_m, int steps) {
   Kinematics kin(world);
-  const int site = world.FrameSite(kGraspFrame);
+  const int site = world.FrameSite(world.grasp_frame());
   kin.SetConfiguration(q0);
   const Pose T0 = kin.FramePose(site);
   const Eigen::Matrix3d R0 = T0.rotation.toRotationMatrix();
@@ -81,10 +80,10 @@ class GraspRun {
         options_(options),
         session_(world, options.timestep_s, options.gravity_compensation),
         kin_(world),
-        site_(world.FrameSite(kGraspFrame)),
+        site_(world.FrameSite(world.grasp_frame())),
         target_body_(world.ObjectBody(target)) {
     session_.SetFingerForceLimit(options.close_force_n, options.close_overtravel_m);
-    for (int f = 0; f < 2; ++f) finger_body_[f] = mj_name2id(world.model(), mjOBJ_BODY, kFingerLinks[f]);
+    for (int f = 0; f < 2; ++f) finger_body_[f] = mj_name2id(world.model(), mjOBJ_BODY, world.group().finger_links[f].c_str());
     target_qpos_z_ = world.model()->jnt_qposadr[world.model()->body_jntadr[target_body_]] + 2;
     start_z_ = session_.data()->qpos[target_qpos_z_];
   }
@@ -270,7 +269,7 @@ ExecutionResult ExecuteGrasp(const World& world, const std::vector<JointVector>&
   GraspRun run(world, target_object, options);
   const TimingLimits limits = run.Limits();
 
-  std::vector<JointVector> approach = {StartConfiguration()};
+  std::vector<JointVector> approach = {world.start_configuration()};
   approach.insert(approach.end(), waypoints.begin(), waypoints.end());
   const TimedPath approach_path(approach, limits);
   JointVector q = run.RunPhase("approach", approach_path.duration_s(), PathReference(approach_path));

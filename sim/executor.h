@@ -73,7 +73,7 @@ struct ExecutionResult {
   std::vector<ExecutionFrame> frames;          // at options.record_fps, plus the final state
 };
 
-// `waypoints` are planning-group configurations (PlanningJointNames order); the robot starts at the
+// `waypoints` are planning-group configurations (World::group() joint order); the robot starts at the
 // World's start configuration, so the path begins there and passes through every waypoint.
 // `target_object` is a YCB id of the scene; grasp_opening_m is the finger gap (sum of both fingers, m,
 // in [0, 0.09]) to open to before closing.

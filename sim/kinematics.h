@@ -14,7 +14,7 @@
 namespace switchopt {
 
 // Rows 0-2: d(position)/dq in m per joint unit; rows 3-5: d(orientation)/dq as angular velocity (rad per
-// joint unit), both in the world frame. Columns in PlanningJointNames order.
+// joint unit), both in the world frame. Columns in World::group() joint order.
 using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
 
 // The small motion (world frame) that takes pose T to (p_target, R_target): linear part p_target - p (m),

@@ -76,9 +76,9 @@ void EmitBody(std::ostringstream& out, const RobotDescription& robot, const Link
   out << "</body>\n";
 }
 
-void EmitSelfPairs(std::ostringstream& out, const RobotDescription& robot) {
+void EmitSelfPairs(std::ostringstream& out, const RobotDescription& robot, const std::vector<SelfCollisionRule>& rules) {
   std::set<std::pair<std::string, std::string>> pairs;
-  for (const SelfCollisionRule& rule : SelfCollisionRules())
+  for (const SelfCollisionRule& rule : rules)
     for (const std::string& a : rule.moving)
       for (const std::string& b : rule.against) {
         const Link* la = robot.FindLink(a);
@@ -105,7 +105,8 @@ void EmitActuators(std::ostringstream& out, const RobotDescription& robot) {
 
 }  // namespace
 
-std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string& scene_file_name) {
+std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string& scene_file_name,
+                               const std::vector<SelfCollisionRule>& self_collision_rules) {
   std::ostringstream out;
   out << "<mujoco model=\"" << robot.name << "_scene\">\n"
       << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
@@ -118,7 +119,7 @@ std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string
       << "<geom name=\"floor\" type=\"plane\" size=\"4 4 0.05\" rgba=\"0.82 0.84 0.86 1\"/>\n";
   EmitBody(out, robot, *robot.FindLink(robot.root_link), nullptr, BodyFilter{});
   out << "</worldbody>\n";
-  EmitSelfPairs(out, robot);
+  EmitSelfPairs(out, robot, self_collision_rules);
   EmitActuators(out, robot);
   out << "</mujoco>\n";
   return out.str();

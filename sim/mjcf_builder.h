@@ -6,18 +6,23 @@
 // root is placed at the world origin: world frame == base_footprint.
 //
 // Collision filtering: robot geoms get contype=1/conaffinity=2, so no robot-robot contacts come from
-// the bitmasks; the self-collision pairs that can touch are explicit <pair> elements (SelfCollisionRules).
+// the bitmasks; the self-collision pairs that can touch are explicit <pair> elements (the planning
+// group's SelfCollisionRules).
 // Environment geoms are set up after compilation by World.
 #pragma once
 
 #include <string>
 
+#include <vector>
+
+#include "models/planning_group.h"
 #include "models/robot_description.h"
 
 namespace switchopt {
 
 // `scene_file_name` is the name under which World puts the scene MJCF into MuJoCo's virtual file system.
-std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string& scene_file_name);
+std::string BuildRobotSceneMjcf(const RobotDescription& robot, const std::string& scene_file_name,
+                               const std::vector<SelfCollisionRule>& self_collision_rules);
 
 // MJCF of only the links from the robot's root to `tip_link` (each with its site), with their joints and
 // origins exactly as in BuildRobotSceneMjcf, and no geoms, actuators or scene: a kinematics-only model of

@@ -36,7 +36,7 @@ PhysicsSession::PhysicsSession(const World& world, double timestep_s, bool gravi
     data_->ctrl[a] = data_->qpos[model_->jnt_qposadr[j]];
     robot_dofs_.push_back(model_->jnt_dofadr[j]);
   }
-  const auto& names = PlanningJointNames();
+  const auto& names = world.group().joint_names;
   for (int i = 0; i < kDof; ++i)
     planned_actuator_[i] = ActuatorOfJoint(model_, mj_name2id(model_, mjOBJ_JOINT, names[i].c_str()));
   mj_forward(model_, data_);

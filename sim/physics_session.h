@@ -31,7 +31,7 @@ class PhysicsSession {
   PhysicsSession(const PhysicsSession&) = delete;
   PhysicsSession& operator=(const PhysicsSession&) = delete;
 
-  // Limits the squeezing force of both right-gripper fingers to force_n (N, > 0) and lets their
+  // Limits the squeezing force of both fingers of the planning group's gripper to force_n (N, > 0) and lets their
   // reference go overtravel_m below the closed stop (q = 0), so that a closing command saturates at
   // force_n whenever a finger presses on something; the joint range still stops an empty finger at 0.
   void SetFingerForceLimit(double force_n, double overtravel_m);

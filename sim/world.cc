@@ -88,7 +88,8 @@ std::string ScenePath(int scene_id) {
   return DataDirectory() + "/scenes/scene_" + std::to_string(scene_id) + ".xml";
 }
 
-World::World(const RobotDescription& robot, const std::string& scene_path) : robot_(robot), scene_path_(scene_path) {
+World::World(const RobotDescription& robot, const std::string& scene_path, Arm arm)
+    : robot_(robot), scene_path_(scene_path), group_(PlanningGroupFor(arm)) {
   InstallMujocoHandlers();
   try {
     Build();
@@ -104,8 +105,8 @@ void World::Build() {
   const std::string scene_xml = ReadFile(scene_path_);
   const std::string& scene_path = scene_path_;
   try {
-    model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, "scene '" + scene_path + "'");
-    chain_model_ = CompileModel(BuildFrameChainMjcf(robot_, kGraspFrame), "", "the grasp-frame chain model");
+    model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName, group_.self_collision_rules), scene_xml, "scene '" + scene_path + "'");
+    chain_model_ = CompileModel(BuildFrameChainMjcf(robot_, group_.grasp_frame), "", "the grasp-frame chain model");
   } catch (const MujocoError& e) {
     throw std::runtime_error("cannot load scene '" + scene_path + "': " + e.what());
   }
@@ -129,8 +130,8 @@ void World::Build() {
   SetQueryDistance(0.025);  // = ProblemOptions::query_distance_m; see there
 }
 
-std::unique_ptr<World> World::Load(int scene_id) {
-  return std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), ScenePath(scene_id));
+std::unique_ptr<World> World::Load(int scene_id, Arm arm) {
+  return std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), ScenePath(scene_id), arm);
 }
 
 World::~World() {
@@ -145,7 +146,7 @@ MjDataPtr World::NewData() const {
 }
 
 void World::IndexPlanningGroup() {
-  const auto& names = PlanningJointNames();
+  const auto& names = group_.joint_names;
   for (int i = 0; i < kDof; ++i) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
     if (j < 0) throw std::runtime_error("robot model has no planning joint '" + names[i] + "'");

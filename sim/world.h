@@ -2,6 +2,8 @@
 //
 // World frame = base_footprint (robot at the origin, x toward the table, z up). NewData() starts at the
 // fixed start configuration of every trial (robot) and the scene's resting poses (objects).
+// A World plans with one arm (its PlanningGroup): the planning joints, the grasp frame, the gripper links
+// and the self-collision pairs of that arm. Planning with both arms means one World per arm.
 // A World is immutable after construction and may be shared by threads; each thread makes its own
 // mjData through NewData() (or a Kinematics, which owns one).
 #pragma once
@@ -30,10 +32,11 @@ std::string ScenePath(int scene_id);
 
 class World {
  public:
-  // Builds robot + scene. Throws std::runtime_error (one line) for a missing or malformed scene file.
-  World(const RobotDescription& robot, const std::string& scene_path);
+  // Builds robot + scene for planning with `arm`. Throws std::runtime_error (one line) for a missing or
+  // malformed scene file.
+  World(const RobotDescription& robot, const std::string& scene_path, Arm arm = Arm::kRight);
   // Convenience: the project's URDF and a shipped scene by id.
-  static std::unique_ptr<World> Load(int scene_id);
+  static std::unique_ptr<World> Load(int scene_id, Arm arm = Arm::kRight);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -44,7 +47,10 @@ class World {
   MjDataPtr NewData() const;  // at the start configuration, kinematics not yet computed
   const std::vector<double>& start_qpos() const { return start_qpos_; }  // nq values
 
-  // Planning group (PlanningJointNames order) in MuJoCo's qpos and dof arrays.
+  const PlanningGroup& group() const { return group_; }
+  const std::string& grasp_frame() const { return group_.grasp_frame; }
+  JointVector start_configuration() const { return StartConfiguration(group_); }
+  // Planning group (group().joint_names order) in MuJoCo's qpos and dof arrays.
   const std::array<int, kDof>& planned_qpos() const { return planned_qpos_; }
   const std::array<int, kDof>& planned_dof() const { return planned_dof_; }
   JointVector lower_limits() const { return lower_; }
@@ -73,7 +79,7 @@ class World {
   mjModel* NewPhysicsModel() const;
   double query_distance_m() const { return query_distance_m_; }
 
-  // Kinematics-only model of the chain from the robot's root to kGraspFrame (BuildFrameChainMjcf), for
+  // Kinematics-only model of the chain from the robot's root to grasp_frame() (BuildFrameChainMjcf), for
   // sim/chain_kinematics.h. Same joint names and world frame as model().
   const mjModel* grasp_chain_model() const { return chain_model_; }
 
@@ -85,6 +91,7 @@ class World {
 
   RobotDescription robot_;
   std::string scene_path_;
+  const PlanningGroup& group_;
   mjModel* model_ = nullptr;
   mjModel* chain_model_ = nullptr;
   std::array<int, kDof> planned_qpos_{};

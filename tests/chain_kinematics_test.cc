@@ -15,7 +15,7 @@ TEST(ChainKinematics, MatchesTheFullModel) {
   World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("chain", ""));
   Kinematics full(world);
   ChainKinematics chain(world);
-  const int site = world.FrameSite(kGraspFrame);
+  const int site = world.FrameSite(RightArm().grasp_frame);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int sample = 0; sample < 200; ++sample) {
@@ -39,7 +39,7 @@ TEST(ChainKinematics, MatchesTheFullModel) {
 TEST(ChainKinematics, UnknownTipLinkIsAnInvalidArgument) {
   const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
   EXPECT_THROW(BuildFrameChainMjcf(robot, "no_such_link"), std::invalid_argument);
-  const std::string chain = BuildFrameChainMjcf(robot, kGraspFrame);
+  const std::string chain = BuildFrameChainMjcf(robot, RightArm().grasp_frame);
   EXPECT_NE(chain.find("arm_right_7_link"), std::string::npos);
   EXPECT_EQ(chain.find("arm_left_1_link"), std::string::npos);
   EXPECT_EQ(chain.find("<geom"), std::string::npos);

@@ -56,7 +56,7 @@ class CollisionQueryTest : public ::testing::Test {
 TEST_F(CollisionQueryTest, CapsuleBoxDistancesAreExact) {
   Kinematics kin(*world_);
   CollisionQuery query(*world_, CollisionMargins{}, "target");
-  kin.SetConfiguration(OfferConfiguration());
+  kin.SetConfiguration(OfferConfiguration(RightArm()));
   const mjModel* m = world_->model();
   int checked = 0;
   for (const ContactPair& p : query.Query(kin)) {
@@ -81,7 +81,7 @@ const ContactPair* Find(const std::vector<ContactPair>& pairs, int a, int b) {
 TEST(CollisionQueryPrimitives, DeepBoxAndCylinderPairsAreExact) {
   World probe(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq_probe", ""));
   Kinematics probe_kin(probe);
-  probe_kin.SetConfiguration(OfferConfiguration());
+  probe_kin.SetConfiguration(OfferConfiguration(RightArm()));
   const mjModel* pm = probe.model();
   const int finger = mj_name2id(pm, mjOBJ_GEOM, "gripper_right_left_finger_a_capsule");
   const int palm = mj_name2id(pm, mjOBJ_GEOM, "gripper_right_palm_low_capsule");
@@ -107,7 +107,7 @@ TEST(CollisionQueryPrimitives, DeepBoxAndCylinderPairsAreExact) {
   World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq_prim", bodies, 3.0));
   world.SetQueryDistance(0.3);
   Kinematics kin(world);
-  kin.SetConfiguration(OfferConfiguration());
+  kin.SetConfiguration(OfferConfiguration(RightArm()));
   CollisionQuery query(world, CollisionMargins{}, "");
   const mjModel* m = world.model();
   const int world_finger = mj_name2id(m, mjOBJ_GEOM, "gripper_right_left_finger_a_capsule");
@@ -148,7 +148,7 @@ TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
   std::mt19937 rng(3);
   int checked = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    JointVector q = OfferConfiguration();
+    JointVector q = OfferConfiguration(RightArm());
     for (int i = 0; i < kArmDof; ++i) q[i] += std::normal_distribution<double>(0.0, 0.15)(rng);
     q = q.cwiseMax(world_->lower_limits()).cwiseMin(world_->upper_limits());
     kin.SetConfiguration(q);
@@ -186,7 +186,7 @@ TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
 TEST_F(CollisionQueryTest, StartConfigurationIsCollisionFree) {
   Kinematics kin(*world_);
   CollisionQuery query(*world_, CollisionMargins{}, "");
-  kin.SetConfiguration(StartConfiguration());
+  kin.SetConfiguration(StartConfiguration(RightArm()));
   for (const ContactPair& p : query.Query(kin))
     EXPECT_EQ(p.violation_m(), 0.0) << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_a) << " vs "
                                     << mj_id2name(world_->model(), mjOBJ_GEOM, p.geom_b) << " at " << p.distance_m;
@@ -196,7 +196,7 @@ TEST_F(CollisionQueryTest, SelfCollisionIsReported) {
   // Folding the elbow fully drives the forearm into the upper arm/torso region: some self pair must show.
   Kinematics kin(*world_);
   CollisionQuery query(*world_, CollisionMargins{}, "");
-  JointVector q = StartConfiguration();
+  JointVector q = StartConfiguration(RightArm());
   q[1] = -1.1;  // arm_1 swings the arm toward the body
   q[2] = -1.0;
   q[4] = 2.3;
@@ -211,7 +211,7 @@ TEST_F(CollisionQueryTest, GripperAgainstTargetGetsTheGraspMargin) {
   CollisionMargins margins;
   margins.gripper_target_m = 0.001;
   CollisionQuery query(*world_, margins, "target");
-  JointVector q = OfferConfiguration();
+  JointVector q = OfferConfiguration(RightArm());
   kin.SetConfiguration(q);
   const int target = world_->ObjectBody("target");
   bool seen = false;
@@ -232,7 +232,7 @@ TEST(ShippedScenes, StartConfigurationIsCollisionFree) {
     World world(robot, ScenePath(id));
     Kinematics kin(world);
     CollisionQuery query(world, CollisionMargins{}, "");
-    kin.SetConfiguration(StartConfiguration());
+    kin.SetConfiguration(StartConfiguration(RightArm()));
     for (const ContactPair& p : query.Query(kin))
       EXPECT_EQ(p.violation_m(), 0.0) << "scene " << id << ": " << mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)
                                       << " vs " << mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b);

@@ -27,7 +27,7 @@ inline JointVector Config(std::initializer_list<double> arm, double finger) {
 // Damped-least-squares IK of the grasping frame (torso + arm) from `seed`; fingers are kept.
 inline JointVector SolveIk(const World& world, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, JointVector q) {
   Kinematics kin(world);
-  const int site = world.FrameSite(kGraspFrame);
+  const int site = world.FrameSite(RightArm().grasp_frame);
   for (int it = 0; it < 200; ++it) {
     kin.SetConfiguration(q);
     const Pose T = kin.FramePose(site);

@@ -98,7 +98,7 @@ FaceCheck CheckFace(const std::vector<Shape>& object, const Pose& T, const Gripp
 
 // Checks every grasp of `set` against the acceptance rules; returns the number of violations.
 int CountViolations(const World& world, const GraspSet& set, const GraspGeneratorOptions& o) {
-  const GripperModel gripper(world.robot());
+  const GripperModel gripper(world.robot(), world.group());
   const std::vector<Shape> shapes = SceneShapes(world);
   const int body = world.ObjectBody(set.object);
   std::vector<Shape> object;
@@ -151,15 +151,15 @@ const char* kBoxScene =
 
 TEST(GripperModelTest, CapsulesMatchTheMujocoGeoms) {
   auto world = SyntheticWorld("gripper", kBoxScene);
-  const GripperModel gripper(world->robot());
+  const GripperModel gripper(world->robot(), world->group());
   Kinematics kin(*world);
-  JointVector q = StartConfiguration();
+  JointVector q = StartConfiguration(RightArm());
   q.tail<2>().setConstant(0.03);
   kin.SetConfiguration(q);
-  const Pose T = kin.FramePose(world->FrameSite(kGraspFrame));
+  const Pose T = kin.FramePose(world->FrameSite(RightArm().grasp_frame));
   const mjModel* m = world->model();
   std::vector<Capsule> mj;
-  for (const std::string& link : GripperLinks())
+  for (const std::string& link : RightArm().gripper_links)
     for (int g = 0; g < m->ngeom; ++g)
       if (m->geom_bodyid[g] == mj_name2id(m, mjOBJ_BODY, link.c_str())) {
         ASSERT_EQ(m->geom_type[g], mjGEOM_CAPSULE);

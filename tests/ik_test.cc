@@ -35,7 +35,7 @@ class IkTest : public ::testing::Test {
     delete world_;
   }
   static JointVector RandomConfiguration(std::mt19937_64& rng) {
-    JointVector q = StartConfiguration();
+    JointVector q = StartConfiguration(RightArm());
     for (int i = 0; i < kArmDof; ++i)
       q[i] = std::uniform_real_distribution<>(world_->lower_limits()[i], world_->upper_limits()[i])(rng);
     return q;
@@ -49,7 +49,7 @@ GraspSet* IkTest::grasps_ = nullptr;
 Pose Fk(const World& world, const JointVector& q) {
   Kinematics kin(world);
   kin.SetConfiguration(q);
-  return kin.FramePose(world.FrameSite(kGraspFrame));
+  return kin.FramePose(world.FrameSite(RightArm().grasp_frame));
 }
 
 void ExpectWithinLimits(const World& world, const JointVector& q) {

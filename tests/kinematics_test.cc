@@ -64,7 +64,30 @@ TEST_F(KinematicsTest, OfferPoseWristCentre) {
   Kinematics kin(*world_);
   kin.SetConfiguration(Arm(0.15, {1.47, 0.5776, 0.0601, 1.0064, -1.7003, 0, 0}));
   EXPECT_NEAR((kin.FramePose(world_->FrameSite("arm_right_7_link")).position - Eigen::Vector3d(0.6483, -0.2639, 0.7943)).norm(), 0, 1e-3);
-  EXPECT_NEAR((kin.FramePose(world_->FrameSite(kGraspFrame)).position - Eigen::Vector3d(0.8270, -0.2719, 0.8758)).norm(), 0, 1e-3);
+  EXPECT_NEAR((kin.FramePose(world_->FrameSite(RightArm().grasp_frame)).position - Eigen::Vector3d(0.8270, -0.2719, 0.8758)).norm(), 0, 1e-3);
+}
+
+// The left arm's group: the same joint values give the y-mirrored published poses, but for the 3 mm by
+// which links 3-7 sit further forward on the left arm (x -0.0544 vs -0.0574 at the zero pose).
+TEST(LeftArmKinematicsTest, MirroredPublishedPoses) {
+  const World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("kin_left", ""), Arm::kLeft);
+  EXPECT_EQ(world.grasp_frame(), "gripper_left_grasping_frame");
+  Kinematics kin(world);
+  const int site = world.FrameSite(world.grasp_frame());
+  kin.SetConfiguration(Arm(0.0, {0, 0, 0, 0, 0, 0, 0}));
+  Pose T = kin.FramePose(site);
+  EXPECT_NEAR((T.position - Eigen::Vector3d(-0.0544, 1.1351, 0.6865)).norm(), 0, 1e-3);
+  EXPECT_NEAR((T.rotation * Eigen::Vector3d::UnitX() - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-3);  // approach
+  kin.SetConfiguration(Arm(0.15, {-1.1, 1.4679, 2.714, 1.7095, -1.5708, 1.37, 0.0}));
+  T = kin.FramePose(site);
+  EXPECT_NEAR((T.position - Eigen::Vector3d(0.1777, 0.2208, 0.7129)).norm(), 0, 1e-3);
+  EXPECT_LT(T.rotation.angularDistance(Eigen::Quaterniond(0.0015, -0.7593, 0.0310, -0.6500).normalized()), 0.01);
+  // The right arm stays at its start while the left one moves: its frame is where the right group puts it.
+  const auto right_world = World::Load(10, Arm::kRight);
+  Kinematics right_kin(*right_world);
+  right_kin.SetConfiguration(StartConfiguration(RightArm()));
+  const int right_site = world.FrameSite("gripper_right_grasping_frame");
+  EXPECT_NEAR((kin.FramePose(right_site).position - right_kin.FramePose(right_site).position).norm(), 0, 1e-9);
 }
 
 // Rotation difference as a rotation vector (world frame): log(R_b R_a^T).
@@ -76,7 +99,7 @@ Eigen::Vector3d RotationDelta(const Eigen::Quaterniond& a, const Eigen::Quaterni
 TEST_F(KinematicsTest, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(7);
   Kinematics kin(*world_);
-  const int site = world_->FrameSite(kGraspFrame);
+  const int site = world_->FrameSite(RightArm().grasp_frame);
   for (int trial = 0; trial < 10; ++trial) {
     JointVector q;
     for (int i = 0; i < kDof; ++i)

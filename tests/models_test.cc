@@ -1,6 +1,8 @@
 // RobotDescription: the project's URDF parses with the published joint numbers; bad URDFs are rejected.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "models/robot_description.h"
 #include "models/tiago_setup.h"
 
@@ -10,7 +12,7 @@ namespace {
 TEST(RobotDescription, ParsesProjectUrdf) {
   const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
   EXPECT_EQ(robot.root_link, "base_footprint");
-  for (const std::string& name : PlanningJointNames()) EXPECT_NE(robot.FindJoint(name), nullptr) << name;
+  for (const std::string& name : RightArm().joint_names) EXPECT_NE(robot.FindJoint(name), nullptr) << name;
   const Joint* torso = robot.FindJoint("torso_lift_joint");
   EXPECT_EQ(torso->type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(torso->upper, 0.35);
@@ -80,12 +82,51 @@ TEST(RobotDescription, MissingFileNamesThePath) {
 }
 
 TEST(TiagoSetup, StartConfigurationIsPalHome) {
-  const JointVector q = StartConfiguration();
+  const JointVector q = StartConfiguration(RightArm());
   EXPECT_DOUBLE_EQ(q[0], 0.15);
   EXPECT_DOUBLE_EQ(q[1], -1.1);
   EXPECT_DOUBLE_EQ(q[5], -1.5708);
   EXPECT_DOUBLE_EQ(q[8], 0.0);
   EXPECT_DOUBLE_EQ(q[9], 0.0);
+}
+
+// Swaps "_right" and "_left" in a link or joint name ("gripper_right_left_finger_link" names the right
+// gripper's left finger: only the side after the first underscore is the arm).
+std::string MirrorName(const std::string& name) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"arm_right_", "arm_left_"},
+                                 {"arm_left_", "arm_right_"}, {"gripper_right_", "gripper_left_"},
+                                 {"gripper_left_", "gripper_right_"}})
+    if (name.rfind(from, 0) == 0) return to + name.substr(from.size());
+  return name;
+}
+
+std::set<std::pair<std::string, std::string>> RulePairs(const PlanningGroup& g, bool mirror) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const SelfCollisionRule& rule : g.self_collision_rules)
+    for (const std::string& a : rule.moving)
+      for (const std::string& b : rule.against) pairs.insert({mirror ? MirrorName(a) : a, mirror ? MirrorName(b) : b});
+  return pairs;
+}
+
+TEST(PlanningGroup, LeftMirrorsRightNameForName) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  const PlanningGroup& right = RightArm();
+  const PlanningGroup& left = LeftArm();
+  ASSERT_EQ(left.joint_names.size(), static_cast<size_t>(kDof));
+  for (int i = 0; i < kDof; ++i) {
+    EXPECT_EQ(left.joint_names[i], MirrorName(right.joint_names[i]));
+    EXPECT_NE(robot.FindJoint(left.joint_names[i]), nullptr) << left.joint_names[i];
+  }
+  EXPECT_EQ(left.grasp_frame, "gripper_left_grasping_frame");
+  EXPECT_EQ(left.shoulder_link, "arm_left_1_link");
+  EXPECT_EQ(RulePairs(left, false), RulePairs(right, true));
+  for (const auto& [a, b] : RulePairs(left, false)) {
+    EXPECT_NE(robot.FindLink(a), nullptr) << a;
+    EXPECT_NE(robot.FindLink(b), nullptr) << b;
+  }
+  EXPECT_EQ(StartConfiguration(left), StartConfiguration(right));  // PAL home: same numbers for both arms
+  EXPECT_EQ(ParseArm("left"), Arm::kLeft);
+  EXPECT_THROW(ParseArm("both"), std::invalid_argument);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ JointVector RandomConfiguration(const World& world, std::mt19937& rng) {
   JointVector q;
   const bool anywhere = u(rng) < 0.5;
   for (int k = 0; k < kDof; ++k) {
-    const double near = OfferConfiguration()[k] + 0.6 * (u(rng) - 0.5);
+    const double near = OfferConfiguration(RightArm())[k] + 0.6 * (u(rng) - 0.5);
     q[k] = std::clamp(anywhere ? lo[k] + u(rng) * (hi[k] - lo[k]) : near, lo[k], hi[k]);
   }
   return q;

@@ -27,14 +27,14 @@ class SqpSolverTest : public ::testing::Test {
     world_ = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("sqp", bodies, 3.0));
     world_->SetQueryDistance(problem_.query_distance_m);
     Kinematics kin(*world_);
-    kin.SetConfiguration(OfferConfiguration());
+    kin.SetConfiguration(OfferConfiguration(RightArm()));
     target_.index = 0;
-    target_.T_world_grasp = kin.FramePose(world_->FrameSite(kGraspFrame));
+    target_.T_world_grasp = kin.FramePose(world_->FrameSite(RightArm().grasp_frame));
     target_.T_world_standoff = BackOff(target_.T_world_grasp, problem_.standoff_m);
     target_.opening_m = 0.0;
     // Seed: straight joint interpolation start -> goal (the standoff waypoint is wherever it falls).
-    JointVector mid = StartConfiguration() + (OfferConfiguration() - StartConfiguration()) * 0.8;
-    seed_ = InterpolateSeed(problem_, StartConfiguration(), mid, OfferConfiguration(), 0.0);
+    JointVector mid = StartConfiguration(RightArm()) + (OfferConfiguration(RightArm()) - StartConfiguration(RightArm())) * 0.8;
+    seed_ = InterpolateSeed(problem_, StartConfiguration(RightArm()), mid, OfferConfiguration(RightArm()), 0.0);
   }
   ProblemOptions problem_;
   SqpOptions sqp_;
@@ -77,7 +77,7 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   EXPECT_LE(solver.terms().max_violation_m, sqp_.constraint_tolerance_m);
   EXPECT_LE(best.terms.max_violation_m, 0.1 * problem_.margins.environment_m);
   // q_0 is exactly the start; no waypoint leaves the joint limits.
-  EXPECT_EQ(best.x.front(), StartConfiguration());
+  EXPECT_EQ(best.x.front(), StartConfiguration(RightArm()));
   for (const JointVector& q : best.x) {
     EXPECT_TRUE((q.array() >= world_->lower_limits().array()).all());
     EXPECT_TRUE((q.array() <= world_->upper_limits().array()).all());
@@ -125,8 +125,8 @@ TEST_F(SqpSolverTest, Deterministic) {
 
 TEST_F(SqpSolverTest, PoseResidualJacobianMatchesFiniteDifferences) {
   Kinematics kin(*world_);
-  const int site = world_->FrameSite(kGraspFrame);
-  const JointVector q = OfferConfiguration();
+  const int site = world_->FrameSite(RightArm().grasp_frame);
+  const JointVector q = OfferConfiguration(RightArm());
   kin.SetConfiguration(q);
   const PoseResidualJacobian J = ComputePoseResidualJacobian(kin.FramePose(site), kin.Jacobian(site));
   for (int c = 0; c < kDof; ++c) {

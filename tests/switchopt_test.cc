@@ -142,7 +142,7 @@ TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
 TEST_F(TrialTest, StartIsExactAndLimitsHold) {
   const TrialResult r = RunTrial(*world_, Small("single", 0));
   ASSERT_FALSE(r.trajectory.empty());
-  EXPECT_EQ(r.trajectory.front(), StartConfiguration());
+  EXPECT_EQ(r.trajectory.front(), StartConfiguration(RightArm()));
   for (const JointVector& q : r.trajectory) {
     EXPECT_TRUE((q.array() >= world_->lower_limits().array()).all());
     EXPECT_TRUE((q.array() <= world_->upper_limits().array()).all());

@@ -10,14 +10,15 @@ namespace switchopt {
 
 int RunFk(Flags& flags) {
   const std::vector<double> joints = flags.DoubleList("joints");
-  const std::string frame = flags.String("frame", kGraspFrame);
+  const Arm arm = ParseArm(flags.String("arm", "right"));
+  const std::string frame = flags.String("frame", PlanningGroupFor(arm).grasp_frame);
   const long scene = flags.Int("scene", 10, 0, 1 << 30);
   flags.Finish();
   if (joints.size() != kArmDof)
-    throw UsageError("--joints needs " + std::to_string(kArmDof) + " comma-separated values (torso, arm 1-7), got " +
+    throw UsageError("--joints needs " + std::to_string(kArmDof) + " comma-separated values (torso, --arm's joints 1-7), got " +
                      std::to_string(joints.size()));
-  auto world = World::Load(static_cast<int>(scene));
-  JointVector q = StartConfiguration();
+  auto world = World::Load(static_cast<int>(scene), arm);
+  JointVector q = world->start_configuration();
   for (int i = 0; i < kArmDof; ++i) q[i] = joints[i];
   Kinematics kin(*world);
   kin.SetConfiguration(q);

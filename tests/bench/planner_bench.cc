@@ -55,7 +55,7 @@ void BM_CandidateScoring(benchmark::State& state) {
   const CandidateInput current = inputs.front();
   inputs.erase(inputs.begin());
   SqpSolver solver(*world, problem, SqpOptions{}, "004_sugar_box");
-  solver.Init(current.target, InterpolateSeed(problem, StartConfiguration(), current.q_standoff, current.q_grasp,
+  solver.Init(current.target, InterpolateSeed(problem, StartConfiguration(RightArm()), current.q_standoff, current.q_grasp,
                                               current.target.opening_m));
   for (int i = 0; i < 12; ++i) solver.Step();
   // SwitchOpt's defaults with b_cold before it is measured, and a fixed editable tail of s_t = 29 (every
@@ -106,7 +106,7 @@ void BM_SqpStep(benchmark::State& state) {
   GraspTarget target{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m};
   const ProblemOptions problem;
   const Trajectory seed =
-      InterpolateSeed(problem, StartConfiguration(), ik.Get(c).q_standoff, ik.Get(c).q_grasp, target.opening_m);
+      InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff, ik.Get(c).q_grasp, target.opening_m);
   SqpSolver solver(world, problem, SqpOptions{}, "035_power_drill");
   solver.Init(target, seed);
   for (auto _ : state) {

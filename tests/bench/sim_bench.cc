@@ -15,8 +15,8 @@ World& Scene10(double query_distance_m) {
 void BM_FkAndJacobian(benchmark::State& state) {
   World& world = Scene10(0.05);
   Kinematics kin(world);
-  const int site = world.FrameSite(kGraspFrame);
-  JointVector q = OfferConfiguration();
+  const int site = world.FrameSite(RightArm().grasp_frame);
+  JointVector q = OfferConfiguration(RightArm());
   for (auto _ : state) {
     q[1] += 1e-9;  // a new configuration every time: no caching anywhere
     kin.SetConfiguration(q);
@@ -31,7 +31,7 @@ void BM_CollisionQuery(benchmark::State& state) {
   World& world = Scene10(state.range(0) / 1000.0);
   Kinematics kin(world);
   CollisionQuery query(world, CollisionMargins{}, "035_power_drill");
-  kin.SetConfiguration(state.range(1) ? OfferConfiguration() : StartConfiguration());
+  kin.SetConfiguration(state.range(1) ? OfferConfiguration(RightArm()) : StartConfiguration(RightArm()));
   std::vector<ContactPair> pairs;
   for (auto _ : state) {
     query.Query(kin, /*with_gradients=*/true, &pairs);
