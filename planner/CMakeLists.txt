@@ -13,6 +13,6 @@ target_link_libraries(switchopt_optimizer PUBLIC switchopt_sim Ceres::ceres)
 # --- switchopt_planner: trials, the strategies (Single-Goal, Multi-Goal, SwitchOpt + ablations), results.
 add_library(switchopt_planner STATIC
   trial_options.cc trial_result_json.cc trial_context.cc path_check.cc strategy_baselines.cc
-  switchopt_rules.cc candidate_evaluator.cc switchopt_strategy.cc trial.cc)
+  switchopt_rules.cc candidate_evaluator.cc switchopt_strategy.cc trial.cc arm_trial.cc)
 target_include_directories(switchopt_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(switchopt_planner PUBLIC switchopt_optimizer switchopt_grasp nlohmann_json::nlohmann_json Threads::Threads)

@@ -66,17 +66,26 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
 
 }  // namespace
 
-TrialResult RunTrial(const World& world, const TrialOptions& options) {
+GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
   world.ObjectBody(options.object);  // unknown object: std::invalid_argument naming the scene's objects
   GraspGeneratorOptions gen;
   gen.count = options.grasps;
   gen.seed = options.grasp_seed;
-  const GraspSet grasps = GenerateGrasps(world, options.object, gen);
+  return GenerateGrasps(world, options.object, gen);
+}
 
-  const auto start = std::chrono::steady_clock::now();
+TrialResult RunTrial(const World& world, const TrialOptions& options) {
+  const GraspSet grasps = TrialGraspSet(world, options);
+  return RunTrialOnGrasps(world, options, grasps, std::chrono::steady_clock::now());
+}
+
+TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
+                             std::chrono::steady_clock::time_point start) {
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
   IkCache ik(world, grasps, options.problem.margins, options.ik, options.seed);
   TrialResult r;
+  r.arm = ArmName(world.group().arm);
   r.scene = options.scene;
   r.object = options.object;
   r.method = options.method;

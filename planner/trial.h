@@ -3,6 +3,9 @@
 // optimization (after the grasp set exists: the paper's grasp sets are precomputed), IK included.
 #pragma once
 
+#include <chrono>
+
+#include "planner/grasp.h"
 #include "planner/trial_options.h"
 #include "planner/trial_result.h"
 #include "sim/world.h"
@@ -13,9 +16,16 @@ struct NoReachableGrasp : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One trial with the World's arm (options.arm is not consulted: planner/arm_trial.h chooses arms).
 // The World must have options.problem.query_distance_m as its query distance. Throws std::invalid_argument
 // for invalid options or an unknown object, NoReachableGrasp when no candidate passes IK.
 TrialResult RunTrial(const World& world, const TrialOptions& options);
+// The same on a given grasp set, with times measured from `start` (which may lie before the call: the
+// dual-arm trial measures both arms from one start).
+TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
+                             std::chrono::steady_clock::time_point start);
+// The grasp set a trial plans toward (options.grasps candidates, options.grasp_seed).
+GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
 
 // The seeded order of candidate positions a trial considers; depends on (scene, object, seed) only, so
 // every method of a trial starts from the same initial target (the first reachable one).

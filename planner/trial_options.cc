@@ -26,6 +26,7 @@ std::string SwitchOptOptions::Validate() const {
 std::string TrialOptions::Validate() const {
   if (std::find(MethodNames().begin(), MethodNames().end(), method) == MethodNames().end())
     return "unknown method '" + method + "' (single, multi, switchopt, switchopt-noexplore, switchopt-fullseed)";
+  if (arm != "right" && arm != "left" && arm != "both") return "unknown arm '" + arm + "' (right, left, both)";
   if (grasps < 1 || grasps > 5000) return "grasps must be in [1, 5000]";
   if (repair_rounds < 0 || repair_rounds > 100) return "repair_rounds must be in [0, 100]";
   if (threads < 0 || threads > 256) return "threads must be in [0, 256]";

@@ -20,6 +20,9 @@ struct TrialOptions {
   int scene = 10;
   std::string object = "035_power_drill";
   std::string method = "switchopt";
+  // Arms to plan with: "right", "left" or "both" (each arm runs the method, concurrently when two
+  // threads are free; the better answer is kept: a success before a failure, then the lower best merit).
+  std::string arm = "both";
   uint64_t seed = 0;
   int grasps = 300;              // K: candidates per object (paper: 300)
   uint64_t grasp_seed = 0;       // the grasp set is fixed per object (like the paper's precomputed set)

@@ -39,8 +39,22 @@ struct ExecutionSummary {
   double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
 };
 
+// One arm's outcome in a trial that planned with one or both arms (planner/arm_trial.h).
+struct ArmSummary {
+  std::string arm;                  // "right" or "left"
+  bool success = false;
+  double best_merit = 0;
+  double time_to_best_ms = 0;       // from this arm's own start (planner/arm_trial.h)
+  double time_to_finish_ms = 0;
+  int iterations = 0;
+  std::string termination;
+  std::string error;                // e.g. no reachable grasp for this arm
+};
+
 struct TrialResult {
   int scene = 0;
+  std::string arm;                   // the arm of the answer ("right" or "left")
+  std::vector<ArmSummary> arms;      // every arm the trial planned with, in the order right, left
   std::string object, method;
   long seed = 0;
   int grasps = 0;                    // candidates in the set (K)

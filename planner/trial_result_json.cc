@@ -54,6 +54,20 @@ T Field(const json& j, const char* name) {
   }
 }
 
+json ArmsJson(const std::vector<ArmSummary>& arms) {
+  json out = json::array();
+  for (const ArmSummary& a : arms)
+    out.push_back({{"arm", a.arm},
+                   {"success", a.success},
+                   {"best_merit", a.best_merit},
+                   {"time_to_best_ms", a.time_to_best_ms},
+                   {"time_to_finish_ms", a.time_to_finish_ms},
+                   {"iterations", a.iterations},
+                   {"termination", a.termination},
+                   {"error", a.error}});
+  return out;
+}
+
 }  // namespace
 
 json ToJson(const TrialResult& r, bool with_history) {
@@ -90,6 +104,8 @@ json ToJson(const TrialResult& r, bool with_history) {
   json positions = json::array();
   for (const Eigen::Vector3d& p : r.grasp_positions_world) positions.push_back({p.x(), p.y(), p.z()});
   j["grasp_positions_world"] = positions;
+  j["arm"] = r.arm;
+  j["arms"] = ArmsJson(r.arms);
   if (r.execution) j["execution"] = ExecutionJson(*r.execution);
   if (with_history) {
     json h = json::array();
@@ -129,6 +145,12 @@ TrialResult TrialResultFromJson(const json& j) {
   if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();
+  r.arm = j.contains("arm") ? Field<std::string>(j, "arm") : "right";  // results before the left arm existed
+  if (j.contains("arms"))
+    for (const json& a : Field<json>(j, "arms"))
+      r.arms.push_back({Field<std::string>(a, "arm"), Field<bool>(a, "success"), Field<double>(a, "best_merit"),
+                        Field<double>(a, "time_to_best_ms"), Field<double>(a, "time_to_finish_ms"), Field<int>(a, "iterations"),
+                        Field<std::string>(a, "termination"), Field<std::string>(a, "error")});
   if (j.contains("history"))
     for (const json& h : j["history"])
       r.history.push_back({h[0].get<int>(), h[1].get<double>(), h[2].get<double>(), h[3].get<double>(),

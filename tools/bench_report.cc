@@ -44,6 +44,7 @@ MethodRow Row(const std::string& group, const std::string& method, const std::ve
     best.push_back(t->time_to_best_ms);
     finish.push_back(t->time_to_finish_ms);
     successes += t->success;
+    if (t->lifted >= 0) ++row.executed, row.lifted += t->lifted;
   }
   row.best_merit = Describe(merit);
   row.time_to_best_ms = Describe(best);
@@ -67,6 +68,26 @@ void AddGroup(const std::string& group, const std::vector<TrialSummary>& trials,
   for (const std::string& m : methods) rows->push_back(Row(group, m, by_method[m]));
 }
 
+// One summary per (trial, arm) from the trials' per-arm outcomes, as if the trial had planned with that
+// arm alone (no execution: only the kept answer is executed).
+std::vector<TrialSummary> PerArmTrials(const std::vector<TrialSummary>& trials) {
+  std::vector<TrialSummary> out;
+  for (const TrialSummary& t : trials)
+    for (const ArmSummary& a : t.arms) {
+      TrialSummary s = t;
+      s.arm = a.arm;
+      s.arms.clear();
+      s.no_grasp = !a.error.empty();
+      s.success = a.success && !s.no_grasp;
+      s.best_merit = a.best_merit;
+      s.time_to_best_ms = a.time_to_best_ms;
+      s.time_to_finish_ms = a.time_to_finish_ms;
+      s.lifted = -1;
+      out.push_back(s);
+    }
+  return out;
+}
+
 std::string Fixed(double v, int decimals) {
   if (std::isnan(v)) return "–";
   char buf[64];
@@ -80,16 +101,23 @@ std::string MeanStd(const Stat& s, int decimals) {
 
 std::string Percent(double v) { return std::isnan(v) ? "–" : Fixed(100 * v, 1) + "%"; }
 
+// "lifted / executed (rate)", or "–" when nothing was executed.
+std::string Lifted(const MethodRow& r) {
+  if (r.executed == 0) return "–";
+  return std::to_string(r.lifted) + " / " + std::to_string(r.executed) + " (" +
+         Percent(static_cast<double>(r.lifted) / r.executed) + ")";
+}
+
 std::string MarkdownTable(const std::vector<MethodRow>& rows, const std::string& group) {
   std::string out =
       "| Method | Best merit ↓ | Time to best [ms] ↓ | Time to finish [ms] ↓ | Median finish [ms] | Success rate ↑ | "
-      "Trials | No reachable grasp |\n|---|---|---|---|---|---|---|---|\n";
+      "Trials | No reachable grasp | Lifted in physics |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodRow& r : rows) {
     if (r.group != group) continue;
     out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + MeanStd(r.best_merit, 4) + " | " +
            MeanStd(r.time_to_best_ms, 1) + " | " + MeanStd(r.time_to_finish_ms, 1) + " | " +
            Fixed(r.time_to_finish_ms.median, 1) + " | " + Percent(r.success_rate) + " | " + std::to_string(r.trials) +
-           " | " + std::to_string(r.no_grasp) + " |\n";
+           " | " + std::to_string(r.no_grasp) + " | " + Lifted(r) + " |\n";
   }
   return out + "\n";
 }
@@ -124,6 +152,9 @@ TrialSummary SummaryFromJson(const nlohmann::json& line) {
   s.time_to_finish_ms = r.time_to_finish_ms;
   s.success = r.success && !s.no_grasp;
   s.initial_target = r.initial_target;
+  s.arm = r.arm;
+  s.arms = r.arms;
+  if (r.execution && !s.no_grasp) s.lifted = r.execution->success ? 1 : 0;
   return s;
 }
 
@@ -145,6 +176,9 @@ Stat Describe(std::vector<double> v) {
 std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials) {
   std::vector<MethodRow> rows;
   AddGroup("all", trials, [](const TrialSummary&) { return true; }, &rows);
+  const std::vector<TrialSummary> per_arm = PerArmTrials(trials);
+  for (const char* arm : {"right", "left"})
+    AddGroup(std::string("arm:") + arm, per_arm, [&](const TrialSummary& t) { return t.arm == arm; }, &rows);
   std::set<int> scenes;
   std::set<std::pair<int, std::string>> cells;
   for (const TrialSummary& t : trials) scenes.insert(t.scene), cells.insert({t.scene, t.object});
@@ -228,10 +262,13 @@ std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>
   out << "## All scenes and objects\n\n" << MarkdownTable(rows, "all");
   std::vector<std::string> scene_groups, object_groups;  // in row order, each once
   for (const MethodRow& r : rows) {
-    if (r.group == "all") continue;
+    if (r.group == "all" || r.group.rfind("arm:", 0) == 0) continue;
     auto& groups = r.group.find("/object:") == std::string::npos ? scene_groups : object_groups;
     if (groups.empty() || groups.back() != r.group) groups.push_back(r.group);
   }
+  out << "## Per arm\n\nEach arm's own outcome in the same trials: what planning with that arm alone gave, timed from "
+         "that arm's own start. The table above keeps the better arm of each trial.\n\n";
+  for (const char* arm : {"arm:right", "arm:left"}) out << "### " << arm + 4 << " arm\n\n" << MarkdownTable(rows, arm);
   out << "## Per scene\n\n";
   for (const std::string& g : scene_groups) out << "### " << GroupTitle(g) << "\n\n" << MarkdownTable(rows, g);
   out << "## Per object\n\n";
@@ -243,12 +280,13 @@ std::string TableCsv(const std::vector<MethodRow>& rows) {
   std::string out =
       "group,method,trials,no_grasp,best_merit_mean,best_merit_std,best_merit_median,time_to_best_ms_mean,"
       "time_to_best_ms_std,time_to_best_ms_median,time_to_finish_ms_mean,time_to_finish_ms_std,"
-      "time_to_finish_ms_median,success_rate,success_rate_all\n";
+      "time_to_finish_ms_median,success_rate,success_rate_all,executed,lifted\n";
   for (const MethodRow& r : rows) {
     out += r.group + "," + r.method + "," + std::to_string(r.trials) + "," + std::to_string(r.no_grasp);
     for (const Stat* s : {&r.best_merit, &r.time_to_best_ms, &r.time_to_finish_ms})
       out += "," + Csv(s->mean) + "," + Csv(s->std) + "," + Csv(s->median);
-    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all) + "\n";
+    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all) + "," + std::to_string(r.executed) + "," +
+           std::to_string(r.lifted) + "\n";
   }
   return out;
 }

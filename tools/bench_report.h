@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/trial_result.h"
+
 namespace switchopt {
 
 struct TrialSummary {
@@ -25,6 +27,9 @@ struct TrialSummary {
   double best_merit = 0, time_to_best_ms = 0, time_to_finish_ms = 0;
   bool success = false;
   int initial_target = -1;
+  std::string arm;                // the arm of the answer ("right" for results without the field)
+  std::vector<ArmSummary> arms;   // each arm's own outcome (empty for results without the field)
+  int lifted = -1;                // -1: not executed (bench without --execute); else 1 if lifted in physics
 };
 
 // From one results.jsonl line; throws std::runtime_error naming a missing or malformed field.
@@ -37,16 +42,18 @@ struct Stat {
 Stat Describe(std::vector<double> values);
 
 struct MethodRow {
-  std::string group;   // "all", "scene:10", "scene:10/object:035_power_drill"
+  std::string group;   // "all", "arm:right", "arm:left", "scene:10", "scene:10/object:035_power_drill"
   std::string method;  // CLI name
   int trials = 0;      // recorded trials, no-grasp ones included
   int no_grasp = 0;
   Stat best_merit, time_to_best_ms, time_to_finish_ms;  // over trials - no_grasp trials
   double success_rate = 0;      // successes / (trials - no_grasp); NaN when that is 0
   double success_rate_all = 0;  // successes / trials
+  int executed = 0, lifted = 0;  // trials executed in physics (bench --execute), and those that lifted the object
 };
 
-// Rows for "all", then each scene, then each (scene, object); within a group, methods in Table I order.
+// Rows for "all", then each arm on its own (from the trials' per-arm outcomes: what planning with only
+// that arm gave), then each scene, then each (scene, object); within a group, methods in Table I order.
 std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials);
 
 // (scene, object, seed) groups whose methods did not all start from the same initial target (the

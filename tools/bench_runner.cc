@@ -6,7 +6,7 @@
 #include <mutex>
 #include <thread>
 
-#include "planner/trial.h"
+#include "tools/trial_outputs.h"
 #include "planner/trial_result_json.h"
 
 namespace switchopt {
@@ -56,18 +56,15 @@ class Progress {
 
 }  // namespace
 
-std::map<int, std::unique_ptr<World>> LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options) {
-  std::map<int, std::unique_ptr<World>> worlds;
-  for (int scene : scenes) {
-    if (worlds.count(scene)) continue;
-    auto world = World::Load(scene);
-    world->SetQueryDistance(options.problem.query_distance_m);  // before it is shared: not thread-safe
-    worlds[scene] = std::move(world);
-  }
+BenchWorlds LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options) {
+  BenchWorlds worlds;
+  for (int scene : scenes)
+    if (!worlds.count(scene))
+      worlds[scene] = std::make_unique<TrialWorlds>(scene, options.arm, options.problem.query_distance_m);
   return worlds;
 }
 
-nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, const BenchTrial& trial) {
+nlohmann::json RunBenchTrial(const TrialWorlds& worlds, const BenchSettings& settings, const BenchTrial& trial) {
   TrialOptions o = settings.base;
   o.scene = trial.scene;
   o.object = trial.object;
@@ -75,7 +72,9 @@ nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, 
   o.seed = trial.seed;
   nlohmann::json line;
   try {
-    line = ToJson(RunTrial(world, o), true);
+    TrialResult r = RunArmTrial(worlds, o);
+    if (settings.execute) ExecuteTrial(worlds.Get(r.arm), &r);
+    line = ToJson(r, true);
   } catch (const NoReachableGrasp& e) {
     line = ToJson(NoGraspResult(trial, o, e.what()), true);
   }
@@ -84,7 +83,7 @@ nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, 
   return line;
 }
 
-int RunBenchTrials(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
+int RunBenchTrials(const std::vector<BenchTrial>& trials, const BenchWorlds& worlds,
                    const BenchSettings& settings, ResultsWriter& writer) {
   std::atomic<size_t> next{0};
   std::atomic<int> failed{0};

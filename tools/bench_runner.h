@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/arm_trial.h"
 #include "planner/trial_options.h"
 #include "sim/world.h"
 #include "tools/bench_trials.h"
@@ -20,21 +21,25 @@ struct BenchSettings {
   TrialOptions base;   // tuning options shared by all trials (scene/object/method/seed are overwritten)
   std::string tuning;  // the tuning flags as given (their fingerprint; recorded in every line)
   int jobs = 1;        // concurrent trials
+  bool execute = false;  // --execute: run each answer in MuJoCo physics (the `execution` field), as `trial` does
 };
 
-// Worlds for the given scenes, each with the query distance of `options` set (World::Load is ~0.15 s;
-// one World per scene is shared read-only by all of its trials).
-std::map<int, std::unique_ptr<World>> LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options);
+// Per scene, one World per arm of the trials' arm option.
+using BenchWorlds = std::map<int, std::unique_ptr<TrialWorlds>>;
+
+// Worlds for the given scenes and options.arm, each with the query distance of `options` set (World::Load
+// is ~0.15 s; one World per scene and arm is shared read-only by all of its trials).
+BenchWorlds LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options);
 
 // One trial as a results line. A trial whose object has no reachable grasp becomes a line with "error"
 // set and success false (it is a property of the object's grasp set, not a crash); other exceptions
 // propagate (std::invalid_argument for a bad key).
-nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, const BenchTrial& trial);
+nlohmann::json RunBenchTrial(const TrialWorlds& worlds, const BenchSettings& settings, const BenchTrial& trial);
 
 // Runs `trials` on settings.jobs threads, appending each line as it finishes and printing a progress line
 // to stderr. A trial that throws is reported on stderr and not recorded (a rerun retries it).
 // Returns the number of such failed trials.
-int RunBenchTrials(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
+int RunBenchTrials(const std::vector<BenchTrial>& trials, const BenchWorlds& worlds,
                    const BenchSettings& settings, ResultsWriter& writer);
 
 }  // namespace switchopt

@@ -72,13 +72,13 @@ std::vector<std::string> ResolveMethods(const std::vector<std::string>& requeste
 // Per scene, the requested objects that the scene has ("all": every object). An object that no selected
 // scene has is a usage error, not an empty benchmark.
 std::vector<std::vector<std::string>> ResolveObjects(const std::vector<int>& scenes,
-                                                     const std::map<int, std::unique_ptr<World>>& worlds,
+                                                     const BenchWorlds& worlds,
                                                      const std::vector<std::string>& requested) {
   const bool all = requested == std::vector<std::string>{"all"};
   std::vector<std::vector<std::string>> out;
   std::set<std::string> found;
   for (int scene : scenes) {
-    const std::vector<std::string>& names = worlds.at(scene)->object_names();
+    const std::vector<std::string>& names = worlds.at(scene)->Any().object_names();
     out.emplace_back();
     for (const std::string& o : all ? names : Unique(requested))
       if (std::find(names.begin(), names.end(), o) != names.end()) out.back().push_back(o), found.insert(o);
@@ -121,12 +121,12 @@ int RunOne(const std::string& key_text, const std::string& dir, const BenchSetti
     return 0;
   }
   const auto worlds = LoadWorlds({trial.scene}, settings.base);
-  worlds.at(trial.scene)->ObjectBody(trial.object);  // unknown object: std::invalid_argument (exit 2)
+  worlds.at(trial.scene)->Any().ObjectBody(trial.object);  // unknown object: std::invalid_argument (exit 2)
   ResultsWriter writer(ResultsPath(dir));
   return RunBenchTrials({trial}, worlds, settings, writer) == 0 ? 0 : 1;
 }
 
-int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
+int RunGrid(const std::vector<BenchTrial>& trials, const BenchWorlds& worlds,
             const std::string& dir, const BenchSettings& settings) {
   std::filesystem::create_directories(dir);
   const std::set<std::string> done = RecordedKeys(dir, settings.tuning);
@@ -149,6 +149,7 @@ int RunBench(Flags& flags) {
   const std::optional<std::string> one = flags.OptionalString("one");
   BenchSettings settings;
   ReadTrialTuningFlags(flags, &settings.base);
+  settings.execute = flags.Bool("execute");  // part of the fingerprint: recorded lines differ with it
   if (dir.empty()) throw UsageError("--out DIR is required");
   if (one) {
     for (const auto& [name, value] : flags.given())

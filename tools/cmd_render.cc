@@ -32,7 +32,7 @@ int RunRender(Flags& flags) {
     throw std::invalid_argument(*path + ": " + e.what());
   }
   if (r.trajectory.empty()) throw std::invalid_argument(*path + ": the result has no trajectory");
-  auto world = World::Load(r.scene);
+  auto world = World::Load(r.scene, ParseArm(r.arm));  // the arm that planned the answer
   const ExecutionResult execution = ExecuteTrial(*world, &r);
   std::filesystem::create_directories(out.empty() ? "." : out);
   WriteTrialFigures(*world, r, execution, out.empty() ? "." : out, figures);

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "planner/trial.h"
+#include "planner/arm_trial.h"
 #include "planner/trial_result_json.h"
 #include "tools/commands.h"
 #include "tools/trial_flags.h"
@@ -37,11 +37,11 @@ int RunTrialCommand(Flags& flags) {
   flags.Finish();
   if (render && no_execute) throw UsageError("--render shows the execution: it cannot go with --no-execute");
 
-  auto world = World::Load(o.scene);
-  world->SetQueryDistance(o.problem.query_distance_m);
-  TrialResult r = RunTrial(*world, o);
+  const TrialWorlds worlds(o.scene, o.arm, o.problem.query_distance_m);
+  TrialResult r = RunArmTrial(worlds, o);
+  const World& world = worlds.Get(r.arm);  // the arm of the answer
   ExecutionResult execution;
-  if (!no_execute) execution = ExecuteTrial(*world, &r);
+  if (!no_execute) execution = ExecuteTrial(world, &r);
 
   std::filesystem::create_directories(out_dir);
   WriteText(out_dir + "/result.json", ToJson(r, false).dump(1) + "\n");
@@ -49,15 +49,15 @@ int RunTrialCommand(Flags& flags) {
   int exit_code = 0;
   if (render) {
     try {
-      WriteTrialFigures(*world, r, execution, out_dir, figures);
+      WriteTrialFigures(world, r, execution, out_dir, figures);
     } catch (const std::exception& e) {  // the planning result above is kept
       std::fprintf(stderr, "switchopt trial: error: rendering failed: %s\n", e.what());
       exit_code = 1;
     }
   }
-  std::printf("scene %d %s %s seed %lu: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
+  std::printf("scene %d %s %s seed %lu arm %s: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
               "switches %zu initial %d final %d execution %s -> %s\n",
-              r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed),
+              r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed), r.arm.c_str(),
               r.success ? "SUCCESS" : "FAILURE", r.best_merit, r.time_to_best_ms, r.time_to_finish_ms, r.iterations,
               r.switches.size(), r.initial_target, r.final_target,
               !r.execution ? "skipped" : (r.execution->success ? "lifted" : "failed"), out_dir.c_str());

@@ -5,6 +5,7 @@
 namespace switchopt {
 
 void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
+  o->arm = f.String("arm", o->arm);
   o->grasps = static_cast<int>(f.Int("grasps", o->grasps, 1, 5000));
   o->grasp_seed = static_cast<uint64_t>(f.Int("grasp-seed", static_cast<long>(o->grasp_seed), 0, 1L << 62));
   o->threads = static_cast<int>(f.Int("threads", o->threads, 0, 256));
@@ -59,7 +60,7 @@ std::string TrialTuningFlagsHelp() {
   const SwitchOptOptions& w = o.switchopt;
   char buf[2048];
   std::snprintf(buf, sizeof(buf),
-                "  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
+                "  --arm right|left|both (%s)  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
                 "  --repair-rounds R (%d)\n"
                 "  problem: --waypoints N (%d) --standoff-from-end S (%d) --standoff-m D (%g) --w-velocity (%g)\n"
                 "           --w-cartesian-pos (%g) --w-cartesian-rot (%g) --w-goal-pos (%g) --w-goal-rot (%g)\n"
@@ -70,7 +71,7 @@ std::string TrialTuningFlagsHelp() {
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
                 "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
                 "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n",
-                o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
+                o.arm.c_str(), o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
                 p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,
