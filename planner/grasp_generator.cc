@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -108,7 +109,8 @@ Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& y) {
 class GraspFilter {
  public:
   GraspFilter(const World& world, int target_body, const GraspGeneratorOptions& o)
-      : gripper_(world.robot(), world.group()), closed_(gripper_.Capsules(0.0)), solids_(SceneSolids(world)), target_body_(target_body), o_(o),
+      : rejected_(static_cast<int>(Rule::kCount), 0),
+        gripper_(world.robot(), world.group()), closed_(gripper_.Capsules(0.0)), solids_(SceneSolids(world)), target_body_(target_body), o_(o),
         table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
     for (const Solid& s : solids_)
       if (s.body == target_body_) parts_.push_back(&s);
@@ -118,21 +120,49 @@ class GraspFilter {
 
   bool Evaluate(const Family& f, const Contact& c, const Eigen::Vector3d& x, Rng& rng, Candidate* out) const {
     double a0, a1;
-    if (!f.part->LineInterval(c.m, c.y, &a0, &a1)) return false;
-    const double width = a1 - a0;
-    out->opening_m = width + 2 * o_.clearance_m;
-    if (out->opening_m > o_.max_opening_m) return false;
-    const Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
+    if (!f.part->LineInterval(c.m, c.y, &a0, &a1)) return Reject(Rule::kWidth);
+    double width = a1 - a0;
+    out->opening_m = Opening(width);
+    if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
+    Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
     Eigen::Matrix3d R;
     R << x, c.y, x.cross(c.y);
-    const std::vector<Capsule> capsules = gripper_.Capsules(0.5 * out->opening_m);
+    std::vector<Capsule> capsules = gripper_.Capsules(0.5 * out->opening_m);
     double lo, hi;
-    if (!DepthRange(*f.part, m, R, capsules, &lo, &hi)) return false;
+    if (!DepthRange(*f.part, m, R, capsules, &lo, &hi)) return Reject(Rule::kDepth);
     const double xc = rng.Uniform(lo, hi);
     out->T_world_grasp = MakePose(m - xc * x, R);
-    return Antipodal(out->T_world_grasp, width, out->opening_m) && NothingBetweenPads(out->T_world_grasp, out->opening_m) &&
-           GripperClear(out->T_world_grasp, capsules) &&
-           GripperClear(StandoffPose(out->T_world_grasp, o_.standoff_m), closed_);
+    double shift = 0.0;
+    if (!Supported(out->T_world_grasp, width, out->opening_m, &shift)) return Reject(Rule::kAntipodal);
+    if (shift != 0.0) {  // a finger rests on two supports beyond the contact line: re-centre and widen
+      width += std::abs(shift);
+      out->opening_m = Opening(width);
+      if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
+      out->T_world_grasp.position += 0.5 * shift * c.y;
+      capsules = gripper_.Capsules(0.5 * out->opening_m);
+    }
+    if (!NothingBetweenPads(out->T_world_grasp, out->opening_m)) return Reject(Rule::kBetweenPads);
+    if (!GripperClear(out->T_world_grasp, capsules)) return Reject(Rule::kGraspCollision);
+    if (!GripperClear(StandoffPose(out->T_world_grasp, o_.standoff_m), closed_)) return Reject(Rule::kStandoffCollision);
+    return true;
+  }
+
+  // Why candidates were rejected, for the message when none is accepted.
+  enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kCount };
+  std::string RejectionSummary() const {
+    static const char* names[] = {"closing width exceeds the opening", "no depth keeps the pads on it and the gripper above the table",
+                                  "not a stable parallel-jaw contact", "another body between the pads",
+                                  "open gripper collides at the grasp", "closed gripper collides at the standoff"};
+    int best = 0;
+    for (int r = 1; r < static_cast<int>(Rule::kCount); ++r)
+      if (rejected_[r] > rejected_[best]) best = r;
+    return std::string(names[best]) + " (" + std::to_string(rejected_[best]) + " of " + std::to_string(Total()) +
+           " candidates)";
+  }
+  int Total() const {
+    int n = 0;
+    for (int r : rejected_) n += r;
+    return n;
   }
 
  private:
@@ -141,11 +171,24 @@ class GraspFilter {
   // min_height_above_table_m above the table, and every gripper capsule obstacle_margin_m above the table
   // plane. All are linear in xc, so the feasible set is an interval; sampling inside it (rather than
   // rejecting afterwards) keeps low, flat objects from starving the pool.
+  // The preferred window is mid-pad (contact_depth_m +- contact_depth_tolerance_m); when no depth in it is
+  // feasible the contact may move toward the pads' ends, up to pinch_min_bite_m inside them: the fingertip
+  // pinch of an object too low for mid-pad contact (the fingertips then stop just above the table).
   bool DepthRange(const Solid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
                   const std::vector<Capsule>& capsules, double* lo, double* hi) const {
+    if (DepthRangeIn(part, m, R, capsules, o_.contact_depth_m - o_.contact_depth_tolerance_m,
+                     o_.contact_depth_m + o_.contact_depth_tolerance_m, lo, hi))
+      return true;
+    return DepthRangeIn(part, m, R, capsules, gripper_.pad_x_min() + o_.pinch_min_bite_m,
+                        gripper_.pad_x_max() - o_.pinch_min_bite_m, lo, hi);
+  }
+
+  bool DepthRangeIn(const Solid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
+                    const std::vector<Capsule>& capsules, double window_lo, double window_hi, double* lo,
+                    double* hi) const {
     const Eigen::Vector3d x = R.col(0);
-    *lo = o_.contact_depth_m - o_.contact_depth_tolerance_m;
-    *hi = o_.contact_depth_m + o_.contact_depth_tolerance_m;
+    *lo = window_lo;
+    *hi = window_hi;
     double b0, b1;
     if (part.LineInterval(m, -x, &b0, &b1) && b1 > 0) *lo = std::max(*lo, b1 + o_.target_margin_m + gripper_.palm_face_x());
     // Height of a grasp-frame point p at depth xc: m.z + (R (p - xc e_x)).z = z0 - xc x.z, needed >= floor.
@@ -161,17 +204,52 @@ class GraspFilter {
     return *lo <= *hi;
   }
 
-  // Within the pad area no part of the object reaches further toward a finger than the contacts do.
-  bool Antipodal(const Pose& T, double width, double opening) const {
+  // Whether the closing pads hold the object stably (parallel plates stop at the object's outermost points
+  // within the pads). Antipodal: no part reaches further toward a finger than the contact line does (within
+  // antipodal_tolerance_m). The one exception is a finger inside a concave arrangement of parts (a pad inside
+  // a bowl's wall ring): other parts may reach beyond the contact line toward ONE finger, provided parts on
+  // both sides of the contact along the pad width do, so that finger rests on two supports straddling the
+  // other finger's contact. Then *shift is the signed reach (grasp-frame y) by which the fingers must open
+  // further on that side.
+  bool Supported(const Pose& T, double width, double opening, double* shift) const {
+    const double pad_mid_z = 0.5 * (gripper_.pad_z_min() + gripper_.pad_z_max());
+    const double central = 0.25 * (gripper_.pad_z_max() - gripper_.pad_z_min());  // "straddling" means beyond this
+    double reach[2] = {0, 0};       // beyond the contact line, toward the -y and the +y finger
+    bool below[2] = {false, false}, above[2] = {false, false};
+    const Pose T_grasp_world = Inverse(T);
     for (const Solid* p : parts_) {
       double y0, y1;
       if (!PrismExtent(*p, T, gripper_.pad_x_min(), gripper_.pad_x_max(), gripper_.pad_z_min(), gripper_.pad_z_max(),
                        o_.ray_spacing_m, &y0, &y1))
         continue;
       if (y1 < -0.5 * opening || y0 > 0.5 * opening) continue;  // beyond a finger: the capsule test's business
-      if (y1 > 0.5 * width + o_.antipodal_tolerance_m || y0 < -0.5 * width - o_.antipodal_tolerance_m) return false;
+      const double z = Apply(T_grasp_world, p->center).z() - pad_mid_z;
+      const double excess[2] = {-0.5 * width - y0, y1 - 0.5 * width};
+      for (int side = 0; side < 2; ++side) {
+        if (excess[side] <= o_.antipodal_tolerance_m) continue;
+        if (std::abs(z) < central) return false;  // the contact line is not where the object is widest
+        reach[side] = std::max(reach[side], excess[side]);
+        (z < 0 ? below : above)[side] = true;
+      }
     }
+    if (reach[0] > 0 && reach[1] > 0) return false;
+    for (int side = 0; side < 2; ++side)
+      if (reach[side] > 0 && !(below[side] && above[side])) return false;
+    *shift = reach[1] > 0 ? reach[1] : -reach[0];
     return true;
+  }
+
+  // Opening for a closing width: width + 2 x clearance_m, or for a tight fit whatever the gripper has left,
+  // as long as min_clearance_m per side remains (the tuna can: 0.0856 in 0.09).
+  double Opening(double width) const {
+    const double preferred = width + 2 * o_.clearance_m;
+    if (preferred <= o_.max_opening_m) return preferred;
+    return width + 2 * o_.min_clearance_m <= o_.max_opening_m ? o_.max_opening_m : preferred;
+  }
+
+  bool Reject(Rule rule) const {
+    ++rejected_[static_cast<int>(rule)];
+    return false;
   }
 
   // No table or other object inside the box swept by the closing pads.
@@ -205,6 +283,7 @@ class GraspFilter {
     return true;
   }
 
+  mutable std::vector<int> rejected_;  // per Rule
   GripperModel gripper_;
   std::vector<Capsule> closed_;  // fingers closed, as at the standoff
   std::vector<Solid> solids_;
@@ -270,10 +349,12 @@ std::string GraspGeneratorOptions::Validate() const {
   if (max_contact_samples < 1) return "max_contact_samples must be >= 1";
   if (rolls < 1) return "rolls must be >= 1";
   if (!(standoff_m >= 0 && standoff_m <= 0.5)) return "standoff_m must be in [0, 0.5]";
-  for (double v : {clearance_m, max_opening_m, contact_depth_m, contact_depth_tolerance_m, min_height_above_table_m,
+  for (double v : {clearance_m, min_clearance_m, pinch_min_bite_m, max_opening_m, contact_depth_m, contact_depth_tolerance_m, min_height_above_table_m,
                    target_margin_m, obstacle_margin_m, antipodal_tolerance_m, rotation_weight_m_per_rad, ray_spacing_m})
     if (!std::isfinite(v)) return "grasp generator options must be finite";
   if (clearance_m < 0 || clearance_m > 0.02) return "clearance_m must be in [0, 0.02]";
+  if (!(min_clearance_m >= 0 && min_clearance_m <= clearance_m)) return "min_clearance_m must be in [0, clearance_m]";
+  if (!(pinch_min_bite_m >= 0 && pinch_min_bite_m < 0.05)) return "pinch_min_bite_m must be in [0, 0.05)";
   if (max_opening_m <= 2 * clearance_m) return "max_opening_m must exceed 2 x clearance_m";
   if (contact_depth_tolerance_m < 0) return "contact_depth_tolerance_m must be >= 0";
   if (target_margin_m < 0 || obstacle_margin_m < 0 || antipodal_tolerance_m < 0) return "margins must be >= 0";
@@ -282,7 +363,8 @@ std::string GraspGeneratorOptions::Validate() const {
   return "";
 }
 
-GraspSet GenerateGrasps(const World& world, const std::string& object, const GraspGeneratorOptions& o) {
+GraspSet GenerateGrasps(const World& world, const std::string& object, const GraspGeneratorOptions& o,
+                        std::string* why_none) {
   if (const std::string why = o.Validate(); !why.empty()) throw std::invalid_argument("grasp generator: " + why);
   const int body = world.ObjectBody(object);
   const GraspFilter eval(world, body, o);
@@ -293,8 +375,16 @@ GraspSet GenerateGrasps(const World& world, const std::string& object, const Gra
       o.contact_depth_m + o.contact_depth_tolerance_m > gripper.pad_x_max())
     throw std::invalid_argument("grasp generator: contact depth range leaves the finger pads");
 
-  const std::vector<Family> families = GraspFamilies(eval.parts(), o.max_opening_m - 2 * o.clearance_m);
+  const std::vector<Family> families = GraspFamilies(eval.parts(), o.max_opening_m - 2 * o.min_clearance_m);
   const std::vector<Candidate> pool = SamplePool(eval, families, o);
+  if (why_none && pool.empty()) {
+    char opening[64];
+    std::snprintf(opening, sizeof opening, "%.3f", o.max_opening_m);
+    *why_none = families.empty() ? "every closing width of its parts exceeds the " + std::string(opening) +
+                                       " m opening (less 2 x the minimum clearance)"
+                                 : "no holdable grasp: every candidate failed, most often because: " +
+                                       eval.RejectionSummary();
+  }
   GraspSet set;
   set.object = object;
   set.standoff_m = o.standoff_m;

@@ -6,12 +6,6 @@
 namespace switchopt {
 namespace {
 
-// Before the standoff the gripper keeps the environment clearance from the target too.
-CollisionMargins ApproachMargins(CollisionMargins m) {
-  m.gripper_target_m = m.gripper_environment_m;
-  return m;
-}
-
 }  // namespace
 
 TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOptions& options,
@@ -19,8 +13,8 @@ TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOption
     : world_(world),
       options_(options),
       kin_(world),
-      approach_query_(world, ApproachMargins(options.margins), target_object),
-      grasp_query_(world, options.margins, target_object),
+      approach_query_(world, options.margins.Transit(), target_object),
+      grasp_query_(world, options.margins.FinalApproach(), target_object),
       grasp_site_(world.FrameSite(world.grasp_frame())),
       cache_(options.num_waypoints) {
   for (int i = 0; i + 1 < options.num_waypoints; ++i) AddSegmentSample(i, 0.5);

@@ -7,9 +7,10 @@
 // hop through the 4 cm table top between two waypoints (it did, on scene 10, before midpoints were
 // constrained), plus any sample AddSegmentSample adds (the trial adds the points where the final path
 // check found a collision, and optimizes on).
-// The small gripper-target clearance (grasping means nearly touching) applies from the standoff waypoint
-// on; before it the target is an obstacle like any other (gripper-environment clearance), so the approach
-// does not graze it on the way.
+// Clearances by phase (CollisionMargins::Transit / FinalApproach): from the standoff waypoint on, the
+// small gripper-target clearance (grasping means nearly touching) and the final-approach gripper-table
+// clearance (fingertip pinches); before it the target is an obstacle like any other and the gripper keeps
+// the gripper-environment clearance, so the approach does not graze anything on the way.
 //
 // Owns a Kinematics (one mjData): one evaluator per thread.
 #pragma once

@@ -72,7 +72,12 @@ GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
   GraspGeneratorOptions gen;
   gen.count = options.grasps;
   gen.seed = options.grasp_seed;
-  return GenerateGrasps(world, options.object, gen);
+  std::string why_none;
+  GraspSet set = GenerateGrasps(world, options.object, gen, &why_none);
+  if (set.grasps.empty())
+    throw NoReachableGrasp("no grasp candidate for " + options.object + " in scene " + std::to_string(options.scene) +
+                           ": " + why_none);
+  return set;
 }
 
 TrialResult RunTrial(const World& world, const TrialOptions& options) {
@@ -83,7 +88,8 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
 TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
                              std::chrono::steady_clock::time_point start) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
-  IkCache ik(world, grasps, options.problem.margins, options.ik, options.seed);
+  // The standoff and grasp configurations are final-approach waypoints: their clearances are IK's.
+  IkCache ik(world, grasps, options.problem.margins.FinalApproach(), options.ik, options.seed);
   TrialResult r;
   r.arm = ArmName(world.group().arm);
   r.scene = options.scene;

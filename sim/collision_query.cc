@@ -7,9 +7,21 @@
 namespace switchopt {
 
 std::string CollisionMargins::Validate() const {
-  for (double m : {environment_m, self_m, gripper_environment_m, gripper_target_m})
+  for (double m : {environment_m, self_m, gripper_environment_m, gripper_final_approach_m, gripper_target_m})
     if (!(m >= 0.0 && m < 0.2)) return "collision safety margins must be in [0, 0.2) m";
   return "";
+}
+
+CollisionMargins CollisionMargins::Transit() const {
+  CollisionMargins m = *this;
+  m.gripper_target_m = gripper_environment_m;
+  return m;
+}
+
+CollisionMargins CollisionMargins::FinalApproach() const {
+  CollisionMargins m = *this;
+  m.gripper_environment_m = gripper_final_approach_m;
+  return m;
 }
 
 CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object)

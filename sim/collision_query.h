@@ -22,10 +22,19 @@ namespace switchopt {
 struct CollisionMargins {
   double environment_m = 0.01;     // arm links vs table, floor and objects (the target included)
   double self_m = 0.01;            // robot vs robot
-  double gripper_environment_m = 0.005; // the group's palm and fingers vs table and non-target objects: flat
-                                        // objects are grasped with the fingertips a few mm above the table
+  double gripper_environment_m = 0.005; // the group's palm and fingers vs table and non-target objects
+  // The same pairs during the final approach (from the standoff waypoint on, the grasp included): a
+  // fingertip pinch of a flat object (scissors 15 mm, marker 20 mm) ends with the fingertips a few mm
+  // above the table, so only the last waypoints may come this close to it.
+  double gripper_final_approach_m = 0.002;
   double gripper_target_m = 0.002; // the group's palm and fingers vs the target object: grasping means nearly touching
   std::string Validate() const;    // "" if valid, else a one-line reason
+
+  // Clearances per phase of a grasp trajectory. Transit (before the standoff): the target is an obstacle
+  // like any other (gripper_target_m = gripper_environment_m). Final approach (standoff to grasp):
+  // gripper_environment_m = gripper_final_approach_m. The two query objects a trajectory needs.
+  CollisionMargins Transit() const;
+  CollisionMargins FinalApproach() const;
 };
 
 struct ContactPair {

@@ -160,12 +160,28 @@ def _mug():
             box("handle", 0.031, 0.018, 0.062, (0.0545, 0, 0.044))]
 
 
+BOWL_WALL_SEGMENTS = 24
+
+
 def _bowl():
-    # Three stacked cylinders, each with the outer radius at the top of its band (an envelope of the shell);
-    # the top band is the 0.0805 rim a grasp generator can pinch.
-    return [cyl("base", 0.066, 0.022, (0, 0, 0.011)),
-            cyl("wall", 0.071, 0.011, (0, 0, 0.0275)),
-            cyl("rim", 0.0805, 0.022, (0, 0, 0.044))]
+    # Thin-walled shell (facts: rim Ø 0.161, height 0.055, wall 3-5 mm): a base disc and a flared ring of
+    # BOWL_WALL_SEGMENTS flat wall boxes, 4 mm thick, leaning outward from r 0.045 at the base to the rim's
+    # centre line r 0.0785 at z 0.055. One finger can go inside the rim: the grasp a parallel gripper gets on a
+    # bowl (a solid envelope's 0.161 width exceeds any opening). Each box is as wide as the rim's arc per segment,
+    # so the ring is closed at the top and overlaps slightly lower down.
+    r_base, r_rim, z_base, z_rim, wall = 0.045, 0.0785, 0.003, 0.055, 0.004
+    lean = math.degrees(math.atan2(r_rim - r_base, z_rim - z_base))
+    length = math.hypot(r_rim - r_base, z_rim - z_base)
+    width = 2 * math.pi * r_rim / BOWL_WALL_SEGMENTS
+    r_mid, z_mid = 0.5 * (r_base + r_rim), 0.5 * (z_base + z_rim)
+    parts = [cyl("base", r_base + 0.004, 0.006, (0, 0, 0.003))]
+    for k in range(BOWL_WALL_SEGMENTS):
+        az = 360.0 * k / BOWL_WALL_SEGMENTS
+        c, s = math.cos(math.radians(az)), math.sin(math.radians(az))
+        # box x = tangential, y = radial (the thin axis), z = up the slope, leaning outward by `lean`
+        q = qmul(qaxis((0, 0, 1), az - 90.0), qaxis((1, 0, 0), -lean))
+        parts.append(box("wall_%02d" % k, width, wall, length, (r_mid * c, r_mid * s, z_mid), q))
+    return parts
 
 
 def _banana():

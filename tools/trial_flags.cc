@@ -25,6 +25,8 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   p.margins.environment_m = f.Double("margin-env", p.margins.environment_m, 0.0, 0.2);
   p.margins.self_m = f.Double("margin-self", p.margins.self_m, 0.0, 0.2);
   p.margins.gripper_environment_m = f.Double("margin-gripper-env", p.margins.gripper_environment_m, 0.0, 0.2);
+  p.margins.gripper_final_approach_m =
+      f.Double("margin-gripper-final", p.margins.gripper_final_approach_m, 0.0, 0.2);
   p.margins.gripper_target_m = f.Double("margin-target", p.margins.gripper_target_m, 0.0, 0.2);
   p.query_distance_m = f.Double("query-distance", p.query_distance_m, 0.001, 0.3);
   SqpOptions& s = o->sqp;
@@ -65,7 +67,8 @@ std::string TrialTuningFlagsHelp() {
                 "  problem: --waypoints N (%d) --standoff-from-end S (%d) --standoff-m D (%g) --w-velocity (%g)\n"
                 "           --w-cartesian-pos (%g) --w-cartesian-rot (%g) --w-goal-pos (%g) --w-goal-rot (%g)\n"
                 "           --w-standoff-pos (%g) --w-standoff-rot (%g) --margin-env (%g) --margin-self (%g)\n"
-                "           --margin-gripper-env (%g) --margin-target (%g) --query-distance (%g)\n"
+                "           --margin-gripper-env (%g) --margin-gripper-final (%g) --margin-target (%g)\n"
+                "           --query-distance (%g)\n"
                 "  SQP: --trust-box (%g) --penalty (%g) --max-steps (%d) --stagnation-window (%d) --stagnation-rel (%g)\n"
                 "       --subproblem-iterations (%d) --subproblem-line-search bisection|quadratic|cubic (%s)\n"
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
@@ -74,7 +77,8 @@ std::string TrialTuningFlagsHelp() {
                 o.arm.c_str(), o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
-                p.margins.gripper_environment_m, p.margins.gripper_target_m, p.query_distance_m, s.initial_trust_box,
+                p.margins.gripper_environment_m, p.margins.gripper_final_approach_m, p.margins.gripper_target_m,
+                p.query_distance_m, s.initial_trust_box,
                 s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, s.subproblem_iterations,
                 s.subproblem_line_search.c_str(), w.lambda_sw, w.w_slope,
                 w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,

@@ -40,7 +40,7 @@ void BM_CandidateScoring(benchmark::State& state) {
   gen.count = static_cast<int>(state.range(0));
   const GraspSet grasps = GenerateGrasps(*world, "004_sugar_box", gen);
   const ProblemOptions problem;
-  IkCache ik(*world, grasps, problem.margins, IkOptions{}, 0);
+  IkCache ik(*world, grasps, problem.margins.FinalApproach(), IkOptions{}, 0);
   std::vector<CandidateInput> inputs;
   for (size_t c = 0; c < grasps.grasps.size(); ++c) {
     const IkSolution& s = ik.Get(static_cast<int>(c));
@@ -96,7 +96,7 @@ BENCHMARK(BM_CandidateScoring)
 void BM_SqpStep(benchmark::State& state) {
   World& world = Scene10();
   const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
-  IkCache ik(world, grasps, ProblemOptions{}.margins, IkOptions{}, 0);
+  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
   int c = 0;
   while (c < static_cast<int>(grasps.grasps.size()) && !ik.Get(c).reachable) ++c;
   if (c == static_cast<int>(grasps.grasps.size())) {
