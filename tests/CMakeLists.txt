@@ -34,6 +34,10 @@ switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 switchopt_test(ik_test switchopt_grasp ik_test.cc)
 switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
+# Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
+add_executable(grasp_families_test grasp_families_test.cc)
+target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
+gtest_discover_tests(grasp_families_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 
 # tools/: the command line, bench and report

@@ -52,7 +52,9 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
 }
 
 TEST(Cli, ObjectWithoutReachableGraspIsOneLineExitOne) {
-  const CommandRun r = RunSwitchopt("trial --scene 10 --object 024_bowl --no-execute --out /tmp/switchopt_cli_test");
+  // Scene 10's sugar box lies on the robot's left, out of the right arm's reach.
+  const CommandRun r =
+      RunSwitchopt("trial --scene 10 --object 004_sugar_box --arm right --no-execute --out /tmp/switchopt_cli_test");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(Lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("no reachable grasp"), std::string::npos) << r.err;
