@@ -147,6 +147,7 @@ TrialSummary SummaryFromJson(const nlohmann::json& line) {
   s.method = r.method;
   s.seed = r.seed;
   s.no_grasp = !r.error.empty();
+  s.error = r.error;
   s.best_merit = r.best_merit;
   s.time_to_best_ms = r.time_to_best_ms;
   s.time_to_finish_ms = r.time_to_finish_ms;
@@ -218,6 +219,19 @@ std::vector<std::string> ShortCells(const std::vector<TrialSummary>& trials, int
   return out;
 }
 
+std::vector<std::string> NoGraspPairs(const std::vector<TrialSummary>& trials) {
+  std::map<std::pair<int, std::string>, std::pair<int, std::string>> pairs;  // count, first reason
+  for (const TrialSummary& t : trials) {
+    if (!t.no_grasp) continue;
+    auto& [n, why] = pairs[{t.scene, t.object}];
+    if (n++ == 0) why = t.error;
+  }
+  std::vector<std::string> out;
+  for (const auto& [pair, v] : pairs)
+    out.push_back(std::to_string(pair.first) + "/" + pair.second + ": " + std::to_string(v.first) + " trials: " + v.second);
+  return out;
+}
+
 std::string MethodDisplayName(const std::string& method) {
   static const std::map<std::string, std::string> names = {{"single", "Single-Goal TrajOpt"},
                                                            {"multi", "Multi-Goal TrajOpt"},
@@ -265,6 +279,12 @@ std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>
     if (r.group == "all" || r.group.rfind("arm:", 0) == 0) continue;
     auto& groups = r.group.find("/object:") == std::string::npos ? scene_groups : object_groups;
     if (groups.empty() || groups.back() != r.group) groups.push_back(r.group);
+  }
+  const std::vector<std::string> no_grasp_pairs = NoGraspPairs(input.trials);
+  if (!no_grasp_pairs.empty()) {
+    out << "## Pairs without a reachable grasp\n\n";
+    for (const std::string& p : no_grasp_pairs) out << "- " << p << "\n";
+    out << "\n";
   }
   out << "## Per arm\n\nEach arm's own outcome in the same trials: what planning with that arm alone gave, timed from "
          "that arm's own start. The table above keeps the better arm of each trial.\n\n";

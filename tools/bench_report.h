@@ -23,7 +23,8 @@ struct TrialSummary {
   int scene = 0;
   std::string object, method;
   long seed = 0;
-  bool no_grasp = false;  // the trial could not run: no candidate passed IK
+  bool no_grasp = false;  // the trial could not run: no holdable grasp, or none passed IK
+  std::string error;      // why, as recorded (the geometric reason when no grasp is holdable)
   double best_merit = 0, time_to_best_ms = 0, time_to_finish_ms = 0;
   bool success = false;
   int initial_target = -1;
@@ -63,6 +64,10 @@ std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>
 // Cells (scene, object, method) of the observed scenes x objects x methods with fewer than `min_trials`
 // recorded trials, each as "scene/object/method: n".
 std::vector<std::string> ShortCells(const std::vector<TrialSummary>& trials, int min_trials);
+
+// (scene, object) pairs with trials that had no reachable grasp, each as "scene/object: n trials: <first
+// recorded reason>".
+std::vector<std::string> NoGraspPairs(const std::vector<TrialSummary>& trials);
 
 // Table I's name of a method ("SwitchOpt (ours)"); the CLI name for unknown ones.
 std::string MethodDisplayName(const std::string& method);
