@@ -110,7 +110,11 @@ class GraspFilter {
  public:
   GraspFilter(const World& world, int target_body, const GraspGeneratorOptions& o)
       : rejected_(static_cast<int>(Rule::kCount), 0),
-        gripper_(world.robot(), world.group()), closed_(gripper_.Capsules(0.0)), solids_(SceneSolids(world)), target_body_(target_body), o_(o),
+        gripper_(world.robot(), world.group()),
+        closed_(gripper_.Capsules(0.0)),
+        solids_(SceneSolids(world)),
+        target_body_(target_body),
+        o_(o),
         table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
     for (const Solid& s : solids_)
       if (s.body == target_body_) parts_.push_back(&s);
@@ -124,7 +128,7 @@ class GraspFilter {
     double width = a1 - a0;
     out->opening_m = Opening(width);
     if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
-    Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
+    const Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
     Eigen::Matrix3d R;
     R << x, c.y, x.cross(c.y);
     std::vector<Capsule> capsules = gripper_.Capsules(0.5 * out->opening_m);
@@ -150,7 +154,8 @@ class GraspFilter {
   // Why candidates were rejected, for the message when none is accepted.
   enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kCount };
   std::string RejectionSummary() const {
-    static const char* names[] = {"closing width exceeds the opening", "no depth keeps the pads on it and the gripper above the table",
+    static const char* names[] = {"closing width exceeds the opening",
+                                  "no depth keeps the pads on it and the gripper above the table",
                                   "not a stable parallel-jaw contact", "another body between the pads",
                                   "open gripper collides at the grasp", "closed gripper collides at the standoff"};
     int best = 0;
