@@ -3,11 +3,15 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+
+#include "models/input_error.h"
+#include "models/tiago_setup.h"
 
 namespace switchopt {
 namespace {
@@ -26,6 +30,24 @@ class FirstErrorRecorder : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
+// A robot is a few metres across: anything larger, or not finite, is a typo that would otherwise reach
+// MuJoCo's compiler (which reports it as a scene error) or the planner (which would never converge).
+constexpr double kMaxRobotExtentM = 10.0;
+
+void CheckLength(double v, const std::string& where, const std::string& what) {
+  if (!(std::isfinite(v) && v > 0 && v <= kMaxRobotExtentM))
+    throw InputError(where + ": " + what + " " + std::to_string(v) + " is not in (0, " +
+                     std::to_string(static_cast<int>(kMaxRobotExtentM)) + "] m");
+}
+
+void CheckOrigin(const urdf::Pose& p, const std::string& where) {
+  for (double v : {p.position.x, p.position.y, p.position.z})
+    if (!(std::isfinite(v) && std::abs(v) <= kMaxRobotExtentM))
+      throw InputError(where + ": origin xyz is not finite or beyond " + std::to_string(static_cast<int>(kMaxRobotExtentM)) + " m");
+  for (double v : {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w})
+    if (!std::isfinite(v)) throw InputError(where + ": origin rpy is not finite");
+}
+
 Pose ToPose(const urdf::Pose& p) {
   Pose out;
   out.position = {p.position.x, p.position.y, p.position.z};
@@ -38,13 +60,16 @@ Pose ToPose(const urdf::Pose& p) {
 CollisionShape ToShape(const urdf::Collision& c, const std::string& link_name, int index) {
   CollisionShape s;
   s.name = c.name.empty() ? link_name + "/" + std::to_string(index) : c.name;
+  const std::string where = "link '" + link_name + "' collision '" + s.name + "'";
+  CheckOrigin(c.origin, where);
   s.T_link_shape = ToPose(c.origin);
-  if (!c.geometry) throw std::runtime_error("link '" + link_name + "' has a collision without geometry");
+  if (!c.geometry) throw InputError("link '" + link_name + "' has a collision without geometry");
   switch (c.geometry->type) {
     case urdf::Geometry::BOX: {
       auto b = std::dynamic_pointer_cast<urdf::Box>(c.geometry);
       s.type = ShapeType::kBox;
       s.box_size_m = {b->dim.x, b->dim.y, b->dim.z};
+      for (int k = 0; k < 3; ++k) CheckLength(s.box_size_m[k], where, "box size");
       break;
     }
     case urdf::Geometry::CYLINDER: {
@@ -52,15 +77,18 @@ CollisionShape ToShape(const urdf::Collision& c, const std::string& link_name, i
       s.type = EndsWith(s.name, "_capsule") ? ShapeType::kCapsule : ShapeType::kCylinder;
       s.radius_m = cyl->radius;
       s.length_m = cyl->length;
+      CheckLength(s.radius_m, where, "radius");
+      CheckLength(s.length_m, where, "length");
       break;
     }
     case urdf::Geometry::SPHERE: {
       s.type = ShapeType::kSphere;
       s.radius_m = std::dynamic_pointer_cast<urdf::Sphere>(c.geometry)->radius;
+      CheckLength(s.radius_m, where, "radius");
       break;
     }
     default:
-      throw std::runtime_error("link '" + link_name + "': mesh collision geometry is not supported (use primitives)");
+      throw InputError("link '" + link_name + "': mesh collision geometry is not supported (use primitives)");
   }
   return s;
 }
@@ -69,6 +97,8 @@ Link ToLink(const urdf::Link& l) {
   Link out;
   out.name = l.name;
   if (l.inertial) {
+    for (double v : {l.inertial->mass, l.inertial->ixx, l.inertial->iyy, l.inertial->izz})
+      if (!(std::isfinite(v) && v >= 0 && v < 1e6)) throw InputError("link '" + l.name + "': inertial value not in [0, 1e6)");
     out.mass_kg = l.inertial->mass;
     out.inertia_diag = {l.inertial->ixx, l.inertial->iyy, l.inertial->izz};
   }
@@ -82,24 +112,38 @@ Joint ToJoint(const urdf::Joint& j) {
   out.name = j.name;
   out.parent_link = j.parent_link_name;
   out.child_link = j.child_link_name;
+  CheckOrigin(j.parent_to_joint_origin_transform, "joint '" + j.name + "'");
   out.T_parent_joint = ToPose(j.parent_to_joint_origin_transform);
   switch (j.type) {
     case urdf::Joint::FIXED: out.type = JointType::kFixed; return out;
     case urdf::Joint::REVOLUTE: out.type = JointType::kRevolute; break;
     case urdf::Joint::PRISMATIC: out.type = JointType::kPrismatic; break;
-    default: throw std::runtime_error("joint '" + j.name + "': only fixed, revolute and prismatic joints are supported");
+    default: throw InputError("joint '" + j.name + "': only fixed, revolute and prismatic joints are supported");
   }
   out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-  if (out.axis.norm() < 1e-9) throw std::runtime_error("joint '" + j.name + "' has a zero axis");
+  if (!(out.axis.norm() >= 1e-9) || !std::isfinite(out.axis.norm()))
+    throw InputError("joint '" + j.name + "' has a zero or non-finite axis");
   out.axis.normalize();
-  if (!j.limits) throw std::runtime_error("joint '" + j.name + "' has no <limit>");
+  if (!j.limits) throw InputError("joint '" + j.name + "' has no <limit>");
   out.lower = j.limits->lower;
   out.upper = j.limits->upper;
   out.max_velocity = j.limits->velocity;
   out.max_effort = j.limits->effort;
   if (!(out.lower < out.upper) || !(out.max_velocity > 0))
-    throw std::runtime_error("joint '" + j.name + "' has an empty range or a non-positive velocity limit");
+    throw InputError("joint '" + j.name + "' has an empty range or a non-positive velocity limit");
+  if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || !std::isfinite(out.max_velocity) ||
+      !std::isfinite(out.max_effort) || out.max_effort < 0)
+    throw InputError("joint '" + j.name + "' has a non-finite limit or a negative effort limit");
   return out;
+}
+
+// Every planning joint must exist and move: the planner indexes them by name.
+void CheckPlanningGroup(const RobotDescription& robot) {
+  for (const std::string& name : PlanningJointNames()) {
+    const Joint* j = robot.FindJoint(name);
+    if (!j) throw InputError("no planning joint '" + name + "'");
+    if (j->type == JointType::kFixed) throw InputError("planning joint '" + name + "' is fixed");
+  }
 }
 
 }  // namespace
@@ -132,9 +176,9 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml) {
     std::string reason = recorder.first_error.empty() ? "urdfdom could not parse it" : recorder.first_error;
     for (char& c : reason)
       if (c == '\n') c = ' ';
-    throw std::runtime_error("malformed URDF: " + reason);
+    throw InputError("malformed URDF: " + reason);
   }
-  if (!model->getRoot()) throw std::runtime_error("URDF has no root link");
+  if (!model->getRoot()) throw InputError("URDF has no root link");
   RobotDescription out;
   out.name = model->getName();
   out.root_link = model->getRoot()->name;
@@ -152,13 +196,15 @@ RobotDescription ParseRobotDescription(const std::string& urdf_xml) {
 
 RobotDescription LoadRobotDescription(const std::string& urdf_path) {
   std::ifstream in(urdf_path);
-  if (!in) throw std::runtime_error("cannot read URDF file '" + urdf_path + "'");
+  if (!in) throw InputError("cannot read URDF file '" + urdf_path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return ParseRobotDescription(ss.str());
+    RobotDescription robot = ParseRobotDescription(ss.str());
+    CheckPlanningGroup(robot);
+    return robot;
   } catch (const std::exception& e) {
-    throw std::runtime_error(urdf_path + ": " + e.what());
+    throw InputError("URDF '" + urdf_path + "': " + e.what());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/input_error.h"
 #include "planner/pose_math.h"
 
 namespace switchopt {
@@ -31,7 +32,7 @@ class Reader {
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void Fail(const std::string& field, const std::string& why) const {
-    throw std::runtime_error("grasp file '" + source_ + "': " + field + ": " + why);
+    throw InputError("grasp file '" + source_ + "': " + field + ": " + why);
   }
   const json& Field(const json& parent, const std::string& path, const std::string& key) const {
     if (!parent.is_object()) Fail(path, "must be an object");
@@ -150,7 +151,7 @@ GraspSet GraspSetFromJson(const std::string& text, const std::string& source_nam
 
 GraspSet ReadGraspSet(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read grasp file '" + path + "'");
+  if (!in) throw InputError("cannot read grasp file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   return GraspSetFromJson(ss.str(), path);

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+
+#include "models/input_error.h"
 
 namespace switchopt {
 namespace {
@@ -16,14 +19,15 @@ json TrajectoryJson(const Trajectory& x) {
 }
 
 Trajectory TrajectoryFromJson(const json& rows, const char* field) {
+  if (!rows.is_array()) throw InputError(std::string("result field '") + field + "' must be an array of rows");
   Trajectory x;
   for (const json& row : rows) {
     if (!row.is_array() || row.size() != kDof)
-      throw std::runtime_error(std::string("result field '") + field + "' rows must have " + std::to_string(kDof) + " values");
+      throw InputError(std::string("result field '") + field + "' rows must have " + std::to_string(kDof) + " values");
     JointVector q;
     for (int k = 0; k < kDof; ++k) {
       q[k] = row[k].get<double>();
-      if (!std::isfinite(q[k])) throw std::runtime_error(std::string("result field '") + field + "' has a non-finite value");
+      if (!std::isfinite(q[k])) throw InputError(std::string("result field '") + field + "' has a non-finite value");
     }
     x.push_back(q);
   }
@@ -46,11 +50,14 @@ json ExecutionJson(const ExecutionSummary& e) {
 
 template <typename T>
 T Field(const json& j, const char* name) {
-  if (!j.contains(name)) throw std::runtime_error(std::string("result is missing field '") + name + "'");
+  if (!j.contains(name)) throw InputError(std::string("result is missing field '") + name + "'");
+  // nlohmann converts a float to an integer by a plain cast, undefined beyond the integer's range.
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+    if (!j.at(name).is_number_integer()) throw InputError(std::string("result field '") + name + "' must be an integer");
   try {
     return j.at(name).get<T>();
   } catch (const json::exception&) {
-    throw std::runtime_error(std::string("result field '") + name + "' has the wrong type");
+    throw InputError(std::string("result field '") + name + "' has the wrong type");
   }
 }
 
@@ -100,7 +107,12 @@ json ToJson(const TrialResult& r, bool with_history) {
   return j;
 }
 
-TrialResult TrialResultFromJson(const json& j) {
+namespace {
+
+// Field by field, with errors naming the field; TrialResultFromJson turns JSON-library errors from
+// nested values into the same one-line InputError.
+TrialResult ParseTrialResult(const json& j) {
+  if (!j.is_object()) throw InputError("result must be a JSON object");
   TrialResult r;
   r.scene = Field<int>(j, "scene");
   r.object = Field<std::string>(j, "object");
@@ -121,19 +133,38 @@ TrialResult TrialResultFromJson(const json& j) {
     r.switches.push_back({Field<int>(s, "iteration"), Field<int>(s, "from"), Field<int>(s, "to"), Field<std::string>(s, "kind")});
   r.trajectory = TrajectoryFromJson(Field<json>(j, "trajectory"), "trajectory");
   if (j.contains("initial_trajectory")) r.initial_trajectory = TrajectoryFromJson(j["initial_trajectory"], "initial_trajectory");
-  if (j.contains("grasp_seed")) r.grasp_seed = j["grasp_seed"].get<uint64_t>();
+  if (j.contains("grasp_seed")) r.grasp_seed = Field<uint64_t>(j, "grasp_seed");
   if (j.contains("final_opening_m")) r.final_opening_m = j["final_opening_m"].get<double>();
   if (j.contains("grasp_positions_world"))
     for (const json& p : j["grasp_positions_world"])
-      r.grasp_positions_world.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+    {
+      if (!p.is_array() || p.size() != 3) throw InputError("result field 'grasp_positions_world' rows must have 3 values");
+      r.grasp_positions_world.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+      if (!r.grasp_positions_world.back().allFinite())
+        throw InputError("result field 'grasp_positions_world' has a non-finite value");
+    }
   if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();
   if (j.contains("history"))
-    for (const json& h : j["history"])
+    for (const json& h : j["history"]) {
+      if (!h.is_array() || h.size() != 6 || !h[0].is_number_integer() || !h[5].is_number_integer())
+        throw InputError("result field 'history' rows must be [iteration, wall_ms, merit, cost, violation, target]");
       r.history.push_back({h[0].get<int>(), h[1].get<double>(), h[2].get<double>(), h[3].get<double>(),
                            h[4].get<double>(), h[5].get<int>()});
+    }
   return r;
+}
+
+}  // namespace
+
+TrialResult TrialResultFromJson(const json& j) {
+  try {
+    return ParseTrialResult(j);
+  } catch (const json::exception& e) {  // a value of the wrong type in an optional field or a nested one
+    const std::string what = e.what();
+    throw InputError("result has a field of the wrong type (" + what.substr(0, what.find('\n')) + ")");
+  }
 }
 
 std::string MeritCsv(const TrialResult& r) {

@@ -9,7 +9,7 @@
 namespace switchopt {
 
 nlohmann::json ToJson(const TrialResult& r, bool with_history);
-// Inverse of ToJson (history is optional); throws std::runtime_error naming the missing/bad field.
+// Inverse of ToJson (history is optional); throws InputError (a std::runtime_error) naming the missing/bad field.
 TrialResult TrialResultFromJson(const nlohmann::json& j);
 // merit.csv: header "iteration,wall_ms,merit,cost,violation,target" then one row per SQP step.
 std::string MeritCsv(const TrialResult& r);

@@ -7,7 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/input_error.h"
 #include "sim/mjcf_builder.h"
+#include "sim/scene_checks.h"
 #include "sim/mujoco_errors.h"
 
 namespace switchopt {
@@ -21,7 +23,7 @@ constexpr int kChainStack = 10000;    // mjtNums: mj_kinematics, mj_comPos and m
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read scene file '" + path + "'");
+  if (!in || std::filesystem::is_directory(path)) throw InputError("cannot read scene file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -46,7 +48,7 @@ mjModel* CompileModel(const std::string& main_xml, const std::string& scene_xml,
   if (!m) {
     std::string msg(error);
     std::replace(msg.begin(), msg.end(), '\n', ' ');
-    throw std::runtime_error("cannot load " + what + ": " + msg);
+    throw InputError("cannot load " + what + ": " + msg);
   }
   return m;
 }
@@ -102,12 +104,14 @@ World::World(const RobotDescription& robot, const std::string& scene_path) : rob
 
 void World::Build() {
   const std::string scene_xml = ReadFile(scene_path_);
+  if (scene_xml.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError("scene file '" + scene_path_ + "' is empty");
+  CheckSceneText(scene_xml, scene_path_);
   const std::string& scene_path = scene_path_;
   try {
     model_ = CompileModel(BuildRobotSceneMjcf(robot_, kSceneVfsName), scene_xml, "scene '" + scene_path + "'");
     chain_model_ = CompileModel(BuildFrameChainMjcf(robot_, kGraspFrame), "", "the grasp-frame chain model");
   } catch (const MujocoError& e) {
-    throw std::runtime_error("cannot load scene '" + scene_path + "': " + e.what());
+    throw InputError("cannot load scene '" + scene_path + "': " + e.what());
   }
   // Queries (kinematics, collision) need little scratch stack; the compiled default is sized for the
   // constraint solver (44 MB, zeroed by every mj_makeData). NewPhysicsModel restores it.
@@ -148,7 +152,7 @@ void World::IndexPlanningGroup() {
   const auto& names = PlanningJointNames();
   for (int i = 0; i < kDof; ++i) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
-    if (j < 0) throw std::runtime_error("robot model has no planning joint '" + names[i] + "'");
+    if (j < 0) throw InputError("robot model has no planning joint '" + names[i] + "'");
     planned_qpos_[i] = model_->jnt_qposadr[j];
     planned_dof_[i] = model_->jnt_dofadr[j];
     const Joint* urdf_joint = robot_.FindJoint(names[i]);
@@ -179,14 +183,14 @@ void World::ClassifyGeoms() {
       object_names_.push_back(mj_id2name(model_, mjOBJ_BODY, b));
   }
   const int table = mj_name2id(model_, mjOBJ_BODY, "table");
-  if (table < 0) throw std::runtime_error("scene '" + scene_path_ + "' has no body named 'table'");
-  mjData* d = mj_makeData(model_);
+  MjDataPtr data(mj_makeData(model_));
+  mjData* d = data.get();
   mj_kinematics(model_, d);
+  CheckSceneModel(model_, d, is_robot_geom_, scene_path_);  // before anything computes with the scene
   table_height_m_ = -1e9;
   for (int g = 0; g < model_->ngeom; ++g)
     if (model_->geom_bodyid[g] == table && model_->geom_type[g] == mjGEOM_BOX)
       table_height_m_ = std::max(table_height_m_, d->geom_xpos[3 * g + 2] + model_->geom_size[3 * g + 2]);
-  mj_deleteData(d);
 }
 
 void World::SetStartConfiguration() {
@@ -194,7 +198,7 @@ void World::SetStartConfiguration() {
   start_qpos_.assign(model_->qpos0, model_->qpos0 + model_->nq);
   for (const auto& [name, value] : StartJointPositions()) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
-    if (j < 0) throw std::runtime_error("robot model has no joint '" + name + "'");
+    if (j < 0) throw InputError("robot model has no joint '" + name + "'");
     start_qpos_[model_->jnt_qposadr[j]] = value;
   }
 }

@@ -132,26 +132,26 @@ TEST(BenchReportTest, AggregatesLikeTableOneByHand) {
   EXPECT_NEAR(all.time_to_best_ms.std, 100, 1e-9);
   EXPECT_NEAR(all.time_to_finish_ms.mean, 2000, 1e-9);
   EXPECT_NEAR(all.time_to_finish_ms.median, 2000, 1e-9);
-  EXPECT_NEAR(all.success_rate, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(all.success_rate_planned, 2.0 / 3, 1e-12);
   EXPECT_NEAR(all.success_rate_all, 2.0 / 4, 1e-12);
 
   const MethodRow& drill = FindRow(rows, "scene:10/object:035_power_drill", "switchopt");
   EXPECT_EQ(drill.trials, 2);
   EXPECT_NEAR(drill.time_to_finish_ms.median, 2000, 1e-9);  // even count: mean of the middle two
-  EXPECT_NEAR(drill.success_rate, 1.0, 1e-12);
+  EXPECT_NEAR(drill.success_rate_planned, 1.0, 1e-12);
   const MethodRow& can = FindRow(rows, "scene:10/object:005_tomato_soup_can", "switchopt");
   EXPECT_EQ(can.no_grasp, 1);
   EXPECT_EQ(can.best_merit.std, 0);  // one trial with a grasp
   const MethodRow& single = FindRow(rows, "scene:25", "single");
   EXPECT_EQ(single.trials, 1);
-  EXPECT_NEAR(single.success_rate, 0.0, 1e-12);
+  EXPECT_NEAR(single.success_rate_planned, 0.0, 1e-12);
   EXPECT_THROW(FindRow(rows, "scene:25", "switchopt"), std::runtime_error);
 
   // Table I order within a group: single before switchopt.
   EXPECT_EQ(rows[0].method, "single");
   EXPECT_EQ(rows[1].method, "switchopt");
   const std::string md = TableMarkdown(input, rows);
-  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 0.0300 ± 0.0265 | 200.0 ± 100.0 | 2000.0 ± 1000.0 | 2000.0 | 66.7% | 4 | 1 |"),
+  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 0.0300 ± 0.0265 | 200.0 ± 100.0 | 2000.0 ± 1000.0 | 2000.0 | 50.0% | 4 | 1 | 0 |"),
             std::string::npos) << md;
   EXPECT_NE(md.find("### Scene 10, 035_power_drill"), std::string::npos);
   const std::string csv = TableCsv(rows);
@@ -185,15 +185,20 @@ TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
   ReportInput input = ReadReportInput(ResultsPath(dir));
   EXPECT_EQ(input.trials.size(), 2u);
   EXPECT_EQ(input.skipped_lines, 1);
-  std::string tuning;
-  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[1]["key"], &tuning));
-  EXPECT_FALSE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));  // the torn trial is not done
+  json found;
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[1]["key"], &found));
+  EXPECT_EQ(found, lines[1]);
+  EXPECT_FALSE(FindResult(ResultsPath(dir), lines[2]["key"], nullptr));  // the torn trial is not done
 
   ResultsWriter(ResultsPath(dir)).Append(lines[2]);  // the rerun of the torn trial
   input = ReadReportInput(ResultsPath(dir));
   EXPECT_EQ(input.trials.size(), 3u) << "the append must not be glued to the torn line";
   EXPECT_EQ(input.skipped_lines, 1);
-  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[2]["key"], nullptr));
+  // A second writer of the same key (two `bench --one` of one key at once) records nothing.
+  EXPECT_FALSE(ResultsWriter(ResultsPath(dir)).AppendUnlessRecorded(lines[2], lines[2]["key"]));
+  EXPECT_EQ(ReadReportInput(ResultsPath(dir)).trials.size(), 3u);
+  EXPECT_EQ(ReadReportInput(ResultsPath(dir)).duplicates, 0);
 }
 
 TEST(BenchTrialsTest, KeysRoundTripAndEveryMethodSharesTheSeed) {
@@ -215,7 +220,7 @@ const std::string kFastFlags = " --grasps 20 --n-it 30 --max-steps 40";
 
 std::map<std::string, json> ResultsByKey(const std::string& dir) {
   std::map<std::string, json> out;
-  ForEachResult(ResultsPath(dir), [&](const json& j) { out[j["key"]] = j; });
+  ForEachResult(ResultsPath(dir), [&](const json& j, int) { out[j["key"]] = j; });
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "models/input_error.h"
 #include "planner/trial_result_json.h"
 #include "tools/results_file.h"
 
@@ -36,10 +37,9 @@ MethodRow Row(const std::string& group, const std::string& method, const std::ve
   std::vector<double> merit, best, finish;
   int successes = 0;
   for (const TrialSummary* t : trials) {
-    if (t->no_grasp) {
-      ++row.no_grasp;
-      continue;
-    }
+    row.no_grasp += t->no_grasp;
+    row.errors += t->error;
+    if (t->no_grasp || t->error) continue;
     merit.push_back(t->best_merit);
     best.push_back(t->time_to_best_ms);
     finish.push_back(t->time_to_finish_ms);
@@ -48,8 +48,8 @@ MethodRow Row(const std::string& group, const std::string& method, const std::ve
   row.best_merit = Describe(merit);
   row.time_to_best_ms = Describe(best);
   row.time_to_finish_ms = Describe(finish);
-  const int valid = row.trials - row.no_grasp;
-  row.success_rate = valid > 0 ? static_cast<double>(successes) / valid : kNaN;
+  const int planned = row.trials - row.no_grasp - row.errors;
+  row.success_rate_planned = planned > 0 ? static_cast<double>(successes) / planned : kNaN;
   row.success_rate_all = row.trials > 0 ? static_cast<double>(successes) / row.trials : kNaN;
   return row;
 }
@@ -83,13 +83,13 @@ std::string Percent(double v) { return std::isnan(v) ? "–" : Fixed(100 * v, 1)
 std::string MarkdownTable(const std::vector<MethodRow>& rows, const std::string& group) {
   std::string out =
       "| Method | Best merit ↓ | Time to best [ms] ↓ | Time to finish [ms] ↓ | Median finish [ms] | Success rate ↑ | "
-      "Trials | No reachable grasp |\n|---|---|---|---|---|---|---|---|\n";
+      "Trials | No reachable grasp | Error |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodRow& r : rows) {
     if (r.group != group) continue;
     out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + MeanStd(r.best_merit, 4) + " | " +
            MeanStd(r.time_to_best_ms, 1) + " | " + MeanStd(r.time_to_finish_ms, 1) + " | " +
-           Fixed(r.time_to_finish_ms.median, 1) + " | " + Percent(r.success_rate) + " | " + std::to_string(r.trials) +
-           " | " + std::to_string(r.no_grasp) + " |\n";
+           Fixed(r.time_to_finish_ms.median, 1) + " | " + Percent(r.success_rate_all) + " | " + std::to_string(r.trials) +
+           " | " + std::to_string(r.no_grasp) + " | " + std::to_string(r.errors) + " |\n";
   }
   return out + "\n";
 }
@@ -118,11 +118,14 @@ TrialSummary SummaryFromJson(const nlohmann::json& line) {
   s.object = r.object;
   s.method = r.method;
   s.seed = r.seed;
-  s.no_grasp = !r.error.empty();
+  // Lines written before "failure" existed had "error" only for objects without a reachable grasp.
+  const std::string failure = line.value("failure", r.error.empty() ? "" : "no_reachable_grasp");
+  s.no_grasp = failure == "no_reachable_grasp";
+  s.error = !failure.empty() && !s.no_grasp;
   s.best_merit = r.best_merit;
   s.time_to_best_ms = r.time_to_best_ms;
   s.time_to_finish_ms = r.time_to_finish_ms;
-  s.success = r.success && !s.no_grasp;
+  s.success = r.success && failure.empty();
   s.initial_target = r.initial_target;
   return s;
 }
@@ -159,10 +162,30 @@ std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials) {
 std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials) {
   std::map<std::string, std::set<int>> targets;
   for (const TrialSummary& t : trials)
-    if (!t.no_grasp) targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed)].insert(t.initial_target);
+    if (!t.no_grasp && !t.error) targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed)].insert(t.initial_target);
   std::vector<std::string> out;
   for (const auto& [key, set] : targets)
     if (set.size() > 1) out.push_back(key);
+  return out;
+}
+
+std::vector<std::string> MissingKeys(const std::vector<TrialSummary>& trials) {
+  std::set<std::pair<int, std::string>> objects;
+  std::set<std::string> methods, keys;
+  std::set<long> seeds;
+  for (const TrialSummary& t : trials) {
+    objects.insert({t.scene, t.object});
+    methods.insert(t.method);
+    seeds.insert(t.seed);
+    keys.insert(t.key);
+  }
+  std::vector<std::string> out;
+  for (const auto& [scene, object] : objects)
+    for (const std::string& m : methods)
+      for (long seed : seeds) {
+        const std::string key = std::to_string(scene) + "/" + object + "/" + m + "/" + std::to_string(seed);
+        if (!keys.count(key)) out.push_back(key);
+      }
   return out;
 }
 
@@ -197,30 +220,42 @@ std::string MethodDisplayName(const std::string& method) {
 ReportInput ReadReportInput(const std::string& results_path) {
   ReportInput in;
   std::set<std::string> seen;
-  in.skipped_lines = ForEachResult(results_path, [&](const nlohmann::json& line) {
+  in.skipped_lines = ForEachResult(results_path, [&](const nlohmann::json& line, int number) {
     if (!seen.insert(line["key"].get<std::string>()).second) {
       ++in.duplicates;
       return;
     }
-    in.trials.push_back(SummaryFromJson(line));
+    try {
+      in.trials.push_back(SummaryFromJson(line));
+    } catch (const std::runtime_error& e) {  // a line with a key but not a whole result: bad input
+      throw InputError(results_path + " line " + std::to_string(number) + ": " + e.what());
+    }
     in.tunings.insert(line.value("tuning", ""));
+    in.code_versions.insert(line.value("code_version", "(not recorded)"));
+    in.data_fingerprints.insert(line.value("data_fingerprint", "(not recorded)"));
   });
   return in;
 }
 
 std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>& rows) {
-  int no_grasp = 0;
-  for (const TrialSummary& t : input.trials) no_grasp += t.no_grasp;
+  int no_grasp = 0, errors = 0;
+  for (const TrialSummary& t : input.trials) no_grasp += t.no_grasp, errors += t.error;
   std::ostringstream out;
   out << "# SwitchOpt benchmark (layout of paper Table I)\n\n"
-      << input.trials.size() << " trials read (" << no_grasp << " with no reachable grasp, " << input.skipped_lines
-      << " torn/malformed lines skipped, " << input.duplicates << " duplicate lines ignored).\n"
-      << "Values are mean ± sample std over the trials that had a reachable grasp; trials with no reachable grasp "
-         "are counted in the last column and excluded from every statistic, the success rate included (the paper's "
-         "grasp sets always had a feasible grasp; table.csv's success_rate_all counts them as failures). Success: "
-         "best merit ≤ threshold and collision-free.\n\n";
+      << input.trials.size() << " trials read (" << no_grasp << " with no reachable grasp, " << errors
+      << " that failed with an error, " << input.skipped_lines << " torn/malformed lines skipped, " << input.duplicates
+      << " duplicate lines ignored).\n"
+      << "The success rate is over all trials; trials with no reachable grasp and trials that failed with an error "
+         "count as failures and have their own columns. Merit and times are mean ± sample std over the trials that "
+         "produced a plan (table.csv's success_rate_planned is the success rate over those). Success: best merit ≤ "
+         "threshold and collision-free.\n\n";
   for (const std::string& t : input.tunings) out << "Tuning flags: `" << (t.empty() ? "(defaults)" : t) << "`\n\n";
   if (input.tunings.size() > 1) out << "**Warning:** the results come from " << input.tunings.size() << " different tuning flag sets.\n\n";
+  for (const std::string& c : input.code_versions) out << "Code version: `" << c << "`\n\n";
+  for (const std::string& d : input.data_fingerprints) out << "Data fingerprint: `" << d << "`\n\n";
+  if (input.code_versions.size() > 1 || input.data_fingerprints.size() > 1)
+    out << "**Warning: mixed code or data:** the results come from " << input.code_versions.size()
+        << " code versions and " << input.data_fingerprints.size() << " data fingerprints (bench --allow-mixed-code).\n\n";
   const std::vector<std::string> mismatches = InitialTargetMismatches(input.trials);
   if (!mismatches.empty())
     out << "**Warning:** " << mismatches.size() << " (scene, object, seed) groups whose methods started from different "
@@ -243,12 +278,12 @@ std::string TableCsv(const std::vector<MethodRow>& rows) {
   std::string out =
       "group,method,trials,no_grasp,best_merit_mean,best_merit_std,best_merit_median,time_to_best_ms_mean,"
       "time_to_best_ms_std,time_to_best_ms_median,time_to_finish_ms_mean,time_to_finish_ms_std,"
-      "time_to_finish_ms_median,success_rate,success_rate_all\n";
+      "time_to_finish_ms_median,errors,success_rate_planned,success_rate_all\n";
   for (const MethodRow& r : rows) {
     out += r.group + "," + r.method + "," + std::to_string(r.trials) + "," + std::to_string(r.no_grasp);
     for (const Stat* s : {&r.best_merit, &r.time_to_best_ms, &r.time_to_finish_ms})
       out += "," + Csv(s->mean) + "," + Csv(s->std) + "," + Csv(s->median);
-    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all) + "\n";
+    out += "," + std::to_string(r.errors) + "," + Csv(r.success_rate_planned) + "," + Csv(r.success_rate_all) + "\n";
   }
   return out;
 }

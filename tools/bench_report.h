@@ -2,9 +2,10 @@
 // merit, time to best and time to finish as mean ± std, success rate; over all trials, per scene and per
 // (scene, object).
 //
-// Trials whose object had no reachable grasp (line with "error") are counted per row but excluded from
-// every statistic, the success rate included: the paper's grasp sets always had a feasible grasp, so such
-// trials are outside its protocol. success_rate_all counts them as failures instead, for reference.
+// Every recorded trial counts: the success rate is over all trials of a row. Trials that produced no plan
+// (their object had no reachable grasp, or the trial threw: "failure" in the line) are failures with
+// their own columns, and have no merit or time, so the merit and time statistics are over the others.
+// success_rate_planned is the success rate over trials that produced a plan, for reference.
 // std is the sample standard deviation (n - 1; 0 for a single trial).
 #pragma once
 
@@ -22,6 +23,7 @@ struct TrialSummary {
   std::string object, method;
   long seed = 0;
   bool no_grasp = false;  // the trial could not run: no candidate passed IK
+  bool error = false;     // the trial threw (its message is the line's "error")
   double best_merit = 0, time_to_best_ms = 0, time_to_finish_ms = 0;
   bool success = false;
   int initial_target = -1;
@@ -41,9 +43,10 @@ struct MethodRow {
   std::string method;  // CLI name
   int trials = 0;      // recorded trials, no-grasp ones included
   int no_grasp = 0;
-  Stat best_merit, time_to_best_ms, time_to_finish_ms;  // over trials - no_grasp trials
-  double success_rate = 0;      // successes / (trials - no_grasp); NaN when that is 0
-  double success_rate_all = 0;  // successes / trials
+  int errors = 0;
+  Stat best_merit, time_to_best_ms, time_to_finish_ms;  // over trials - no_grasp - errors
+  double success_rate_planned = 0;  // successes / (trials - no_grasp - errors); NaN when that is 0
+  double success_rate_all = 0;      // successes / trials: Table I's success rate
 };
 
 // Rows for "all", then each scene, then each (scene, object); within a group, methods in Table I order.
@@ -52,6 +55,10 @@ std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials);
 // (scene, object, seed) groups whose methods did not all start from the same initial target (the
 // protocol requires they do); each as "scene/object/seed".
 std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials);
+
+// Keys "scene/object/method/seed" of the grid the trials span (observed (scene, object) pairs x methods x
+// seeds) that have no trial.
+std::vector<std::string> MissingKeys(const std::vector<TrialSummary>& trials);
 
 // Cells (scene, object, method) of the observed scenes x objects x methods with fewer than `min_trials`
 // recorded trials, each as "scene/object/method: n".
@@ -65,6 +72,8 @@ struct ReportInput {
   int skipped_lines = 0;  // torn or malformed lines of results.jsonl
   int duplicates = 0;     // later lines for an already-read key (ignored)
   std::set<std::string> tunings;  // the "tuning" flags of the lines; more than one means mixed experiments
+  std::set<std::string> code_versions;      // "code_version" of the lines ("(not recorded)" for old lines)
+  std::set<std::string> data_fingerprints;  // "data_fingerprint" of the lines, likewise
 };
 // Reads DIR/results.jsonl, keeping the first line of each key.
 ReportInput ReadReportInput(const std::string& results_path);

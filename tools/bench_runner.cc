@@ -16,7 +16,8 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-TrialResult NoGraspResult(const BenchTrial& t, const TrialOptions& o, const std::string& what) {
+// The record of a trial that produced no plan: its identity and why (in "error").
+TrialResult FailedResult(const BenchTrial& t, const TrialOptions& o, const std::string& what) {
   TrialResult r;
   r.scene = t.scene;
   r.object = t.object;
@@ -34,8 +35,10 @@ class Progress {
   void Done(const BenchTrial& t, const nlohmann::json& line, double seconds) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!line.value("error", "").empty()) {
-      std::fprintf(stderr, "[%zu/%zu] %s NO-REACHABLE-GRASP (recorded) (%.1f s, elapsed %.0f s)\n", ++done_, total_,
-                   t.Key().c_str(), seconds, SecondsSince(start_));
+      const bool no_grasp = line.value("failure", "") == kFailureNoGrasp;
+      std::fprintf(stderr, "[%zu/%zu] %s %s (recorded) (%.1f s, elapsed %.0f s)%s%s\n", ++done_, total_,
+                   t.Key().c_str(), no_grasp ? "NO-REACHABLE-GRASP" : "ERROR", seconds, SecondsSince(start_),
+                   no_grasp ? "" : ": ", no_grasp ? "" : line.value("error", "").c_str());
       return;
     }
     std::fprintf(stderr, "[%zu/%zu] %s %s best_merit %.5g finish %.0f ms (%.1f s, elapsed %.0f s)\n", ++done_, total_,
@@ -44,7 +47,7 @@ class Progress {
   }
   void Failed(const BenchTrial& t, const char* what) {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::fprintf(stderr, "[%zu/%zu] %s ERROR (not recorded): %s\n", ++done_, total_, t.Key().c_str(), what);
+    std::fprintf(stderr, "[%zu/%zu] %s NOT RECORDED: %s\n", ++done_, total_, t.Key().c_str(), what);
   }
 
  private:
@@ -77,10 +80,16 @@ nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, 
   try {
     line = ToJson(RunTrial(world, o), true);
   } catch (const NoReachableGrasp& e) {
-    line = ToJson(NoGraspResult(trial, o, e.what()), true);
+    line = ToJson(FailedResult(trial, o, e.what()), true);
+    line["failure"] = kFailureNoGrasp;
+  } catch (const std::invalid_argument&) {
+    throw;  // bad options or key: a usage error of the whole bench, not a result of this trial
+  } catch (const std::exception& e) {
+    line = ToJson(FailedResult(trial, o, e.what()), true);
+    line["failure"] = kFailureError;
   }
   line["key"] = trial.Key();
-  line["tuning"] = settings.tuning;
+  StampLine(settings.id, &line);
   return line;
 }
 

@@ -1,5 +1,5 @@
 // Runs benchmark trials and appends their result lines: one trial = exactly what `switchopt trial` runs
-// with the same options, plus the bench's fields ("key", "tuning") in its JSON line.
+// with the same options, plus the bench's fields ("key", "tuning", "code_version", "data_fingerprint").
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/trial_options.h"
+#include "tools/experiment_id.h"
 #include "sim/world.h"
 #include "tools/bench_trials.h"
 #include "tools/results_file.h"
@@ -18,7 +19,7 @@ namespace switchopt {
 
 struct BenchSettings {
   TrialOptions base;   // tuning options shared by all trials (scene/object/method/seed are overwritten)
-  std::string tuning;  // the tuning flags as given (their fingerprint; recorded in every line)
+  ExperimentId id;     // tuning flags as given, code and data: recorded in every line
   int jobs = 1;        // concurrent trials
 };
 
@@ -26,14 +27,19 @@ struct BenchSettings {
 // one World per scene is shared read-only by all of its trials).
 std::map<int, std::unique_ptr<World>> LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options);
 
-// One trial as a results line. A trial whose object has no reachable grasp becomes a line with "error"
-// set and success false (it is a property of the object's grasp set, not a crash); other exceptions
-// propagate (std::invalid_argument for a bad key).
+// "failure" of a results line that holds no plan: the object had no reachable grasp (a property of its
+// grasp set), or the trial threw anything else. Both are recorded and count as failed trials.
+inline const char* kFailureNoGrasp = "no_reachable_grasp";
+inline const char* kFailureError = "error";
+
+// One trial as a results line. A trial that throws becomes a line with "error" (the message) and
+// "failure" set and success false, so every trial is a record; only std::invalid_argument (bad options
+// or key) propagates.
 nlohmann::json RunBenchTrial(const World& world, const BenchSettings& settings, const BenchTrial& trial);
 
 // Runs `trials` on settings.jobs threads, appending each line as it finishes and printing a progress line
-// to stderr. A trial that throws is reported on stderr and not recorded (a rerun retries it).
-// Returns the number of such failed trials.
+// to stderr. A trial whose line cannot be appended (disk full, lock failure) is reported on stderr and
+// not recorded (a rerun retries it). Returns the number of such trials.
 int RunBenchTrials(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
                    const BenchSettings& settings, ResultsWriter& writer);
 

@@ -3,12 +3,15 @@
 // trials already recorded. --list prints one self-contained command per trial for GNU parallel or a
 // Slurm array; --one runs one of those trials.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include "tools/bench_runner.h"
 #include "tools/commands.h"
+#include "tools/folder_lock.h"
+#include "tools/output_dir.h"
 #include "tools/trial_flags.h"
 
 namespace switchopt {
@@ -20,7 +23,9 @@ const std::set<std::string>& GridFlags() {
   return names;
 }
 
-bool IsBenchFlag(const std::string& name) { return GridFlags().count(name) || name == "out" || name == "one"; }
+bool IsBenchFlag(const std::string& name) {
+  return GridFlags().count(name) || name == "out" || name == "one" || name == "allow-mixed-code";
+}
 
 std::string ShellQuote(const std::string& s) {
   if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@") ==
@@ -88,13 +93,14 @@ std::vector<std::vector<std::string>> ResolveObjects(const std::vector<int>& sce
   return out;
 }
 
-// Keys already recorded; a line produced with other tuning flags means DIR belongs to another experiment.
-std::set<std::string> RecordedKeys(const std::string& dir, const std::string& tuning) {
+// Keys already recorded; a line produced with other tuning flags, code or data means DIR belongs to
+// another experiment (exit 2; other code or data is accepted with --allow-mixed-code).
+std::set<std::string> RecordedKeys(const std::string& dir, const ExperimentId& id, bool allow_mixed_code) {
   std::set<std::string> keys;
-  ForEachResult(ResultsPath(dir), [&](const nlohmann::json& j) {
-    if (j.value("tuning", "") != tuning)
-      throw UsageError(dir + " holds results of other tuning flags ('" + j.value("tuning", "") + "', this run: '" +
-                       tuning + "'); use another --out");
+  ForEachResult(ResultsPath(dir), [&](const nlohmann::json& j, int number) {
+    if (const std::string why = IdentityMismatch(j, id, allow_mixed_code); !why.empty())
+      throw UsageError(ResultsPath(dir) + " line " + std::to_string(number) + " holds a result of " + why +
+                       "; use another --out" + (why.rfind("other tuning", 0) == 0 ? "" : " or --allow-mixed-code"));
     keys.insert(j["key"].get<std::string>());
   });
   return keys;
@@ -103,33 +109,47 @@ std::set<std::string> RecordedKeys(const std::string& dir, const std::string& tu
 void PrintList(const std::vector<BenchTrial>& trials, const std::string& dir, const std::string& forwarded) {
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::string out = std::filesystem::absolute(dir).lexically_normal().string();
+  // A listed command runs in another shell (GNU parallel, a Slurm job): it must read the same data.
+  const char* data_dir = std::getenv("SWITCHOPT_DATA_DIR");
+  const std::string env = data_dir && *data_dir
+      ? "SWITCHOPT_DATA_DIR=" + ShellQuote(std::filesystem::absolute(data_dir).lexically_normal().string()) + " "
+      : "";
   for (const BenchTrial& t : trials)
-    std::printf("%s bench --out %s --one %s%s%s\n", ShellQuote(exe).c_str(), ShellQuote(out).c_str(),
+    std::printf("%s%s bench --out %s --one %s%s%s\n", env.c_str(), ShellQuote(exe).c_str(), ShellQuote(out).c_str(),
                 ShellQuote(t.Key()).c_str(), forwarded.empty() ? "" : " ", forwarded.c_str());
 }
 
-int RunOne(const std::string& key_text, const std::string& dir, const BenchSettings& settings) {
+// One trial, safe to run many times at once into one folder: the folder's identity (experiment.json)
+// must match, and a key that another writer recorded meanwhile is not recorded again.
+int RunOne(const std::string& key_text, const std::string& dir, const BenchSettings& settings, bool allow_mixed_code) {
   const BenchTrial trial = ParseTrialKey(key_text);
   ResolveMethods({trial.method});
   ScenePath(trial.scene);  // bad key parts are usage errors (exit 2), not failed trials
-  std::filesystem::create_directories(dir);
-  std::string recorded_tuning;
-  if (FindResult(ResultsPath(dir), trial.Key(), &recorded_tuning)) {
-    if (recorded_tuning != settings.tuning)
-      throw UsageError(trial.Key() + " is recorded in " + dir + " with other tuning flags ('" + recorded_tuning + "')");
+  PrepareOutputDir(dir, "--out");
+  const FolderLock lock(dir, FolderLock::Mode::kShared);
+  ClaimExperimentFolder(dir, settings.id, allow_mixed_code);
+  nlohmann::json recorded;
+  if (FindResult(ResultsPath(dir), trial.Key(), &recorded)) {
+    if (const std::string why = IdentityMismatch(recorded, settings.id, allow_mixed_code); !why.empty())
+      throw UsageError(trial.Key() + " is recorded in " + dir + " as a result of " + why);
     std::fprintf(stderr, "%s: already in %s, skipped\n", trial.Key().c_str(), ResultsPath(dir).c_str());
     return 0;
   }
   const auto worlds = LoadWorlds({trial.scene}, settings.base);
   worlds.at(trial.scene)->ObjectBody(trial.object);  // unknown object: std::invalid_argument (exit 2)
-  ResultsWriter writer(ResultsPath(dir));
-  return RunBenchTrials({trial}, worlds, settings, writer) == 0 ? 0 : 1;
+  const nlohmann::json line = RunBenchTrial(*worlds.at(trial.scene), settings, trial);
+  if (!ResultsWriter(ResultsPath(dir)).AppendUnlessRecorded(line, trial.Key()))
+    std::fprintf(stderr, "%s: duplicate: another writer recorded it meanwhile; this run's result is discarded\n",
+                 trial.Key().c_str());
+  return 0;
 }
 
 int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::unique_ptr<World>>& worlds,
-            const std::string& dir, const BenchSettings& settings) {
-  std::filesystem::create_directories(dir);
-  const std::set<std::string> done = RecordedKeys(dir, settings.tuning);
+            const std::string& dir, const BenchSettings& settings, bool allow_mixed_code) {
+  PrepareOutputDir(dir, "--out");
+  const FolderLock lock(dir, FolderLock::Mode::kExclusive);  // held until every trial is recorded
+  ClaimExperimentFolder(dir, settings.id, allow_mixed_code);
+  const std::set<std::string> done = RecordedKeys(dir, settings.id, allow_mixed_code);
   std::vector<BenchTrial> todo;
   for (const BenchTrial& t : trials)
     if (!done.count(t.Key())) todo.push_back(t);
@@ -138,7 +158,7 @@ int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::uniq
                settings.base.threads);
   ResultsWriter writer(ResultsPath(dir));
   const int failed = RunBenchTrials(todo, worlds, settings, writer);
-  if (failed) std::fprintf(stderr, "bench: %d trials failed and were not recorded; rerun to retry them\n", failed);
+  if (failed) std::fprintf(stderr, "bench: %d trials could not be recorded; rerun to retry them\n", failed);
   return failed ? 1 : 0;
 }
 
@@ -147,15 +167,17 @@ int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::uniq
 int RunBench(Flags& flags) {
   const std::string dir = flags.String("out", "");
   const std::optional<std::string> one = flags.OptionalString("one");
+  const bool allow_mixed_code = flags.Bool("allow-mixed-code");
   BenchSettings settings;
   ReadTrialTuningFlags(flags, &settings.base);
-  if (dir.empty()) throw UsageError("--out DIR is required");
+  if (!flags.given().count("out")) throw UsageError("--out DIR is required");
+  CheckOutputDirUsable(dir, "--out");
   if (one) {
     for (const auto& [name, value] : flags.given())
       if (GridFlags().count(name)) throw UsageError("--one runs one trial; --" + name + " does not apply");
     flags.Finish();
-    settings.tuning = TuningFlags(flags, false);
-    return RunOne(*one, dir, settings);
+    settings.id = CurrentExperiment(TuningFlags(flags, false));
+    return RunOne(*one, dir, settings, allow_mixed_code);
   }
   const std::vector<int> scenes = ParseScenes(flags.StringList("scenes", {"10", "25", "27", "33", "148"}));
   const std::vector<std::string> objects = flags.StringList("objects", {"all"});
@@ -165,7 +187,7 @@ int RunBench(Flags& flags) {
   settings.jobs = static_cast<int>(flags.Int("jobs", 1, 1, 256));
   const bool list = flags.Bool("list");
   flags.Finish();
-  settings.tuning = TuningFlags(flags, false);
+  settings.id = CurrentExperiment(TuningFlags(flags, false));
   // Concurrent trials each on all cores would oversubscribe them; --threads given explicitly wins.
   if (settings.jobs > 1 && !flags.given().count("threads")) settings.base.threads = 1;
 
@@ -176,10 +198,11 @@ int RunBench(Flags& flags) {
     // Listed trials run side by side, so they default to one thread each, like --jobs > 1.
     std::string forwarded = TuningFlags(flags, true);
     if (!flags.given().count("threads")) forwarded = "--threads 1" + (forwarded.empty() ? "" : " " + forwarded);
+    if (allow_mixed_code) forwarded += " --allow-mixed-code";
     PrintList(all, dir, forwarded);
     return 0;
   }
-  return RunGrid(all, worlds, dir, settings);
+  return RunGrid(all, worlds, dir, settings, allow_mixed_code);
 }
 
 }  // namespace switchopt

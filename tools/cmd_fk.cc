@@ -18,7 +18,12 @@ int RunFk(Flags& flags) {
                      std::to_string(joints.size()));
   auto world = World::Load(static_cast<int>(scene));
   JointVector q = StartConfiguration();
-  for (int i = 0; i < kArmDof; ++i) q[i] = joints[i];
+  for (int i = 0; i < kArmDof; ++i) {
+    q[i] = joints[i];
+    if (q[i] < world->lower_limits()[i] || q[i] > world->upper_limits()[i])
+      throw UsageError("--joints: " + PlanningJointNames()[i] + " = " + std::to_string(q[i]) + " is outside [" +
+                       std::to_string(world->lower_limits()[i]) + ", " + std::to_string(world->upper_limits()[i]) + "]");
+  }
   Kinematics kin(*world);
   kin.SetConfiguration(q);
   const Pose T = kin.FramePose(world->FrameSite(frame));

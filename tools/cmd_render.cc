@@ -7,9 +7,23 @@
 
 #include "planner/trial_result_json.h"
 #include "tools/commands.h"
+#include "tools/output_dir.h"
 #include "tools/trial_outputs.h"
 
 namespace switchopt {
+namespace {
+
+// Physics would fling the arm toward a waypoint outside the joint limits; a saved result never has one.
+void CheckWithinLimits(const World& world, const Trajectory& x, const std::string& path) {
+  const double slack = 1e-6;
+  for (size_t t = 0; t < x.size(); ++t)
+    for (int k = 0; k < kDof; ++k)
+      if (x[t][k] < world.lower_limits()[k] - slack || x[t][k] > world.upper_limits()[k] + slack)
+        throw std::invalid_argument(path + ": trajectory[" + std::to_string(t) + "][" + std::to_string(k) +
+                                    "] is outside the joint's limits");
+}
+
+}  // namespace
 
 int RunRender(Flags& flags) {
   const auto path = flags.OptionalString("result");
@@ -18,7 +32,7 @@ int RunRender(Flags& flags) {
   const std::string out = flags.String("out", std::filesystem::path(*path).parent_path().string());
   flags.Finish();
   std::ifstream in(*path);
-  if (!in) throw std::invalid_argument("cannot read '" + *path + "'");
+  if (!in || std::filesystem::is_directory(*path)) throw std::invalid_argument("cannot read '" + *path + "' (not a readable file)");
   nlohmann::json j;
   try {
     in >> j;
@@ -31,10 +45,11 @@ int RunRender(Flags& flags) {
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(*path + ": " + e.what());
   }
-  if (r.trajectory.empty()) throw std::invalid_argument(*path + ": the result has no trajectory");
+  if (r.trajectory.size() < 2) throw std::invalid_argument(*path + ": the result's trajectory needs at least 2 waypoints");
   auto world = World::Load(r.scene);
+  CheckWithinLimits(*world, r.trajectory, *path);
+  PrepareOutputDir(out.empty() ? "." : out, "--out");
   const ExecutionResult execution = ExecuteTrial(*world, &r);
-  std::filesystem::create_directories(out.empty() ? "." : out);
   WriteTrialFigures(*world, r, execution, out.empty() ? "." : out, figures);
   return 0;
 }

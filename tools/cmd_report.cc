@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "models/robot_description.h"
 #include "tools/bench_report.h"
 #include "tools/commands.h"
 #include "tools/results_file.h"
@@ -34,7 +33,9 @@ int ExitCode(int status) { return status != -1 && WIFEXITED(status) ? WEXITSTATU
 
 // Runs the plot script; every failure is reported on stderr and otherwise ignored.
 void Plot(const std::string& dir, const std::string& script_args) {
-  const std::string script = DataDirectory() + "/tools/plot_merit.py";
+  // The script is code, not data: it lives in the source tree the binary was built from, whatever
+  // SWITCHOPT_DATA_DIR says.
+  const std::string script = std::string(SWITCHOPT_DATA_DIR) + "/tools/plot_merit.py";
   if (ExitCode(std::system((std::string(kPython) + " -c 'import matplotlib' > /dev/null 2>&1").c_str())) != 0) {
     std::fprintf(stderr, "note: no Fig. 2 plot: %s with matplotlib is not available\n", kPython);
     return;
@@ -47,17 +48,26 @@ void Plot(const std::string& dir, const std::string& script_args) {
 
 int RunReport(Flags& flags) {
   const int min_trials = static_cast<int>(flags.Int("min-trials", 0, 0, 1000000));
+  const bool allow_incomplete = flags.Bool("allow-incomplete");
   std::string plot_args;
   for (const char* name : {"plot-scene", "plot-object", "plot-method"})
     if (const auto v = flags.OptionalString(name)) plot_args += std::string(" --") + (name + 5) + " " + Quote(*v);
   const bool no_plot = flags.Bool("no-plot");
+  const std::vector<std::string>& positional = flags.positional();
   flags.Finish();
-  if (flags.positional().size() != 1) throw UsageError("usage: switchopt report DIR [--min-trials N] [--no-plot]");
-  const std::string dir = flags.positional()[0];
+  if (positional.size() != 1) throw UsageError("usage: switchopt report DIR [--allow-incomplete] [--min-trials N] [--no-plot]");
+  const std::string dir = positional[0];
   if (!std::filesystem::exists(ResultsPath(dir))) throw UsageError("no " + ResultsPath(dir));
 
   const ReportInput input = ReadReportInput(ResultsPath(dir));
   if (input.trials.empty()) throw std::runtime_error(ResultsPath(dir) + " holds no complete result");
+  if (const std::vector<std::string> missing = MissingKeys(input.trials); !missing.empty() && !allow_incomplete) {
+    std::string examples;
+    for (size_t i = 0; i < missing.size() && i < 5; ++i) examples += (i ? ", " : "") + missing[i];
+    throw std::runtime_error(ResultsPath(dir) + ": the grid is incomplete, " + std::to_string(missing.size()) +
+                             " keys missing (" + examples + (missing.size() > 5 ? ", ..." : "") +
+                             "); no table written (--allow-incomplete to report anyway)");
+  }
   if (min_trials > 0) {
     const std::vector<std::string> short_cells = ShortCells(input.trials, min_trials);
     for (size_t i = 0; i < short_cells.size() && i < 20; ++i) std::fprintf(stderr, "  short: %s\n", short_cells[i].c_str());
@@ -67,6 +77,9 @@ int RunReport(Flags& flags) {
   }
   if (input.tunings.size() > 1)
     std::fprintf(stderr, "warning: %s mixes %zu tuning flag sets (see table.md)\n", ResultsPath(dir).c_str(), input.tunings.size());
+  if (input.code_versions.size() > 1 || input.data_fingerprints.size() > 1)
+    std::fprintf(stderr, "warning: %s mixes %zu code versions and %zu data fingerprints (see table.md)\n",
+                 ResultsPath(dir).c_str(), input.code_versions.size(), input.data_fingerprints.size());
   const std::vector<MethodRow> rows = Aggregate(input.trials);
   WriteText(dir + "/table.md", TableMarkdown(input, rows));
   WriteText(dir + "/table.csv", TableCsv(rows));

@@ -1,6 +1,7 @@
 // `switchopt scenes`: the shipped scenes and their objects as JSON.
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <iostream>
 
 #include "sim/world.h"
@@ -8,16 +9,24 @@
 
 namespace switchopt {
 
+// Lists every scene that loads; each one that does not is named on stderr (one line each) and makes the
+// exit code 2, so one bad file neither hides the good scenes nor passes unnoticed.
 int RunScenes(Flags& flags) {
   flags.Finish();
   const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
   nlohmann::json out = nlohmann::json::array();
+  int bad = 0;
   for (int id : AvailableScenes()) {
-    World world(robot, ScenePath(id));
-    out.push_back({{"id", id}, {"objects", world.object_names()}});
+    try {
+      World world(robot, ScenePath(id));
+      out.push_back({{"id", id}, {"objects", world.object_names()}});
+    } catch (const std::runtime_error& e) {  // InputError, or MuJoCo refusing the file
+      std::fprintf(stderr, "switchopt scenes: error: skipped scene %d: %s\n", id, e.what());
+      ++bad;
+    }
   }
   std::cout << out.dump() << "\n";
-  return 0;
+  return bad ? 2 : 0;
 }
 
 }  // namespace switchopt

@@ -9,6 +9,7 @@
 #include "planner/trial.h"
 #include "planner/trial_result_json.h"
 #include "tools/commands.h"
+#include "tools/output_dir.h"
 #include "tools/trial_flags.h"
 #include "tools/trial_outputs.h"
 
@@ -37,13 +38,13 @@ int RunTrialCommand(Flags& flags) {
   flags.Finish();
   if (render && no_execute) throw UsageError("--render shows the execution: it cannot go with --no-execute");
 
+  PrepareOutputDir(out_dir, "--out");  // before the trial: a bad --out must not cost a whole trial
   auto world = World::Load(o.scene);
   world->SetQueryDistance(o.problem.query_distance_m);
   TrialResult r = RunTrial(*world, o);
   ExecutionResult execution;
   if (!no_execute) execution = ExecuteTrial(*world, &r);
 
-  std::filesystem::create_directories(out_dir);
   WriteText(out_dir + "/result.json", ToJson(r, false).dump(1) + "\n");
   WriteText(out_dir + "/merit.csv", MeritCsv(r));
   int exit_code = 0;

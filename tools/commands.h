@@ -1,5 +1,5 @@
 // The subcommands of the `switchopt` binary. Each returns the process exit code; bad input throws
-// UsageError (exit 2), other failures std::exception (exit 1), both caught in main.cc.
+// UsageError or InputError (exit 2), other failures std::exception (exit 1), all caught in main.cc.
 #pragma once
 
 #include "tools/flags.h"

@@ -79,6 +79,8 @@ std::vector<std::string> Flags::StringList(const std::string& name, const std::v
   const auto text = Take(name);
   if (!text) return fallback;
   std::vector<std::string> out;
+  if (text->empty() || text->front() == ',' || text->back() == ',')
+    throw UsageError("--" + name + " has an empty list item in '" + *text + "'");
   std::stringstream ss(*text);
   std::string item;
   while (std::getline(ss, item, ',')) {
@@ -98,6 +100,8 @@ std::vector<double> Flags::DoubleList(const std::string& name) {
 void Flags::Finish() const {
   for (const auto& [name, value] : values_)
     if (!used_.count(name)) throw UsageError("unknown flag --" + name);
+  if (!positional_taken_ && !positional_.empty())
+    throw UsageError("unexpected argument '" + positional_.front() + "' (flags are --name value)");
 }
 
 double ParseDouble(const std::string& text, const std::string& what) {

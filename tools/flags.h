@@ -30,12 +30,16 @@ class Flags {
   bool Bool(const std::string& name);  // present without a value => true
   std::vector<double> DoubleList(const std::string& name);  // comma-separated; empty if absent
   std::vector<std::string> StringList(const std::string& name, const std::vector<std::string>& fallback);
-  const std::vector<std::string>& positional() const { return positional_; }
+  // Commands that take positional arguments read them here; Finish() rejects them for all others.
+  const std::vector<std::string>& positional() const {
+    positional_taken_ = true;
+    return positional_;
+  }
   // Every "--name [value]" as given, by name; does not mark anything used. `switchopt bench` forwards its
   // tuning flags verbatim into the per-trial command lines it lists.
   const std::map<std::string, std::optional<std::string>>& given() const { return values_; }
 
-  // Throws UsageError naming the first flag that no getter consumed.
+  // Throws UsageError naming the first flag that no getter consumed, or a positional argument nobody read.
   void Finish() const;
 
  private:
@@ -44,6 +48,7 @@ class Flags {
   std::map<std::string, std::optional<std::string>> values_;
   std::set<std::string> used_;
   std::vector<std::string> positional_;
+  mutable bool positional_taken_ = false;
 };
 
 // Strict number parsing used by Flags (and by anything else that reads numbers from text).

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "models/input_error.h"
 #include "sim/mujoco_errors.h"
 #include "tools/commands.h"
 #include "tools/trial_flags.h"
@@ -23,7 +24,7 @@ const std::map<std::string, Command>& Commands() {
       {"grasps", {switchopt::RunGrasps, "grasp candidates as JSON: --scene S --object O [--count K] [--seed N] [--out FILE]"}},
       {"render", {switchopt::RunRender, "re-render a saved trial: --result DIR/result.json [--width --height --frames --camera]"}},
       {"bench", {switchopt::RunBench, "the Table I protocol: [--scenes ..] [--objects ..] [--methods ..] [--trials N] --out DIR [--list|--one KEY]"}},
-      {"report", {switchopt::RunReport, "Table I and Fig. 2 from a bench: DIR [--min-trials N] [--no-plot]"}},
+      {"report", {switchopt::RunReport, "Table I and Fig. 2 from a bench: DIR [--allow-incomplete] [--min-trials N] [--no-plot]"}},
       {"trial", {switchopt::RunTrialCommand, "one trial: --scene S --object O --method M [--seed N] [--out DIR]"}},
   };
   return commands;
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
     switchopt::Flags flags(argc, argv, 2);
     return it->second.run(flags);
   } catch (const std::invalid_argument& e) {  // UsageError and unknown scene/object/frame
+    std::fprintf(stderr, "switchopt %s: error: %s\n", argv[1], e.what());
+    return 2;
+  } catch (const switchopt::InputError& e) {  // a malformed input file: bad input too
     std::fprintf(stderr, "switchopt %s: error: %s\n", argv[1], e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -56,22 +56,33 @@ ResultsWriter::~ResultsWriter() {
   if (fd_ >= 0) close(fd_);
 }
 
-void ResultsWriter::Append(const json& j) {
-  std::string line = j.dump() + "\n";
+void ResultsWriter::Append(const json& j) { AppendLocked(j.dump() + "\n", nullptr); }
+
+bool ResultsWriter::AppendUnlessRecorded(const json& j, const std::string& key) {
+  return AppendLocked(j.dump() + "\n", &key);
+}
+
+bool ResultsWriter::AppendLocked(const std::string& line_text, const std::string* unless_key) {
+  std::string line = line_text;
   std::lock_guard<std::mutex> lock(mutex_);  // flock is per open file, so threads need the mutex too
   if (flock(fd_, LOCK_EX) != 0) throw SystemError("cannot lock", path_);
+  bool appended = false;
   try {
-    if (!EndsWithNewline(fd_)) line.insert(line.begin(), '\n');  // end a torn line left by a killed writer
-    WriteAll(fd_, line, path_);
-    if (fsync(fd_) != 0) throw SystemError("cannot fsync", path_);
+    if (!unless_key || !FindResult(path_, *unless_key, nullptr)) {
+      if (!EndsWithNewline(fd_)) line.insert(line.begin(), '\n');  // end a torn line left by a killed writer
+      WriteAll(fd_, line, path_);
+      if (fsync(fd_) != 0) throw SystemError("cannot fsync", path_);
+      appended = true;
+    }
   } catch (...) {
     flock(fd_, LOCK_UN);
     throw;
   }
   flock(fd_, LOCK_UN);
+  return appended;
 }
 
-int ForEachResult(const std::string& path, const std::function<void(const json&)>& visit) {
+int ForEachResult(const std::string& path, const std::function<void(const json&, int)>& visit) {
   std::ifstream in(path);
   int skipped = 0, number = 0;
   for (std::string line; std::getline(in, line);) {
@@ -84,19 +95,19 @@ int ForEachResult(const std::string& path, const std::function<void(const json&)
       ++skipped;
       continue;
     }
-    visit(j);
+    visit(j, number);
   }
   return skipped;
 }
 
-bool FindResult(const std::string& path, const std::string& key, std::string* tuning) {
+bool FindResult(const std::string& path, const std::string& key, json* line_out) {
   std::ifstream in(path);
   const std::string needle = "\"key\":" + json(key).dump();
   for (std::string line; std::getline(in, line);) {
     if (line.find(needle) == std::string::npos) continue;
     const json j = ParseLine(line);
     if (j.is_discarded() || j["key"] != key) continue;
-    *tuning = j.value("tuning", "");
+    if (line_out) *line_out = j;
     return true;
   }
   return false;

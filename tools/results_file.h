@@ -25,19 +25,25 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
   // Appends j.dump() + "\n" durably; safe to call from several threads and processes.
   void Append(const nlohmann::json& j);
+  // The same, unless the file already holds a line for `key` (checked under the lock): concurrent
+  // `bench --one` runs of one key record it once. Returns whether it appended.
+  bool AppendUnlessRecorded(const nlohmann::json& j, const std::string& key);
 
  private:
+  bool AppendLocked(const std::string& line_text, const std::string* unless_key);
+
   std::string path_;
   int fd_ = -1;
   std::mutex mutex_;
 };
 
-// Calls visit(line_json) for every line of `path` that is a JSON object with a string "key"; warns on
-// stderr about (and skips) the others. A missing file has no lines. Returns the number of skipped lines.
-int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&)>& visit);
+// Calls visit(line_json, line_number) for every line of `path` that is a JSON object with a string "key";
+// warns on stderr about (and skips) the others. A missing file has no lines. Returns the number of skipped
+// lines.
+int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit);
 
-// Whether `path` holds a complete line for `key`; if it does, *tuning gets that line's "tuning".
+// Whether `path` holds a complete line for `key`; if it does and `line` is not null, *line gets it.
 // Parses only lines that mention the key, so it stays cheap on a large file (one call per `bench --one`).
-bool FindResult(const std::string& path, const std::string& key, std::string* tuning);
+bool FindResult(const std::string& path, const std::string& key, nlohmann::json* line);
 
 }  // namespace switchopt

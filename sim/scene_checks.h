@@ -1,0 +1,27 @@
+// CheckSceneModel: what a compiled scene must look like before anything plans in it.
+//
+// MuJoCo accepts NaN, inf and astronomically large positions and sizes; the planner then prints null
+// poses, reports "no reachable grasp", or never finishes a bounding-volume loop. A scene is a table-top
+// in front of the robot, so every environment body and geom must be finite and inside a few-metre
+// workspace, every movable object must have a geom, and the table must have a box top.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+namespace switchopt {
+
+// Before MuJoCo sees the text: every number of a geometric or inertial attribute (pos, size, quat, mass,
+// ...) must be finite and modest (|v| <= 100 for lengths). MuJoCo's compiler steps the model once, and
+// a 1e30 box never leaves its collision loop, so this cannot wait for CheckSceneModel. Throws
+// InputError("scene '<path>': <tag name='..'> attribute 'size': ...").
+void CheckSceneText(const std::string& xml, const std::string& scene_path);
+
+// Throws InputError("scene '<path>': <element> '<name>': <reason>") for the first violation. `d` holds
+// mj_kinematics of `m` at qpos0; `is_robot_geom` marks the robot's geoms (they are the URDF's concern).
+void CheckSceneModel(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom,
+                     const std::string& scene_path);
+
+}  // namespace switchopt
