@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "planner/gripper_model.h"
+#include "planner/seeded_draws.h"
 #include "planner/pose_math.h"
 #include "planner/scene_solids.h"
 
@@ -14,12 +15,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Uniform doubles from a 64-bit Mersenne twister, built by hand so the stream is the same on every
-// standard library (std::uniform_real_distribution is implementation-defined).
+// The generator's draws (planner/seeded_draws.h: the same stream on every standard library).
 class Rng {
  public:
   explicit Rng(uint64_t seed) : engine_(seed) {}
-  double Uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double Uniform(double lo, double hi) { return UniformDraw(engine_, lo, hi); }
   double Sign() { return (engine_() >> 63) ? 1.0 : -1.0; }
 
  private:

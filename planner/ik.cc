@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "planner/pose_math.h"
+#include "planner/seeded_draws.h"
 
 namespace switchopt {
 namespace {
@@ -22,10 +23,6 @@ uint64_t Mix(uint64_t x) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
-}
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
 // Weighted 6-D error: [p_target - p; w * rotation vector of R_target R^T] (world frame).
@@ -195,7 +192,7 @@ bool IkSolver::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_
     JointVector seed = q_grasp;
     seed.tail<kDof - kArmDof>().setZero();  // fingers closed at the standoff
     if (s > 0)
-      for (int i = 0; i < kArmDof; ++i) seed[i] += Uniform(rng, -1, 1) * options_.standoff_perturbation;
+      for (int i = 0; i < kArmDof; ++i) seed[i] += UniformDraw(rng, -1, 1) * options_.standoff_perturbation;
     const PoseResult r = SolvePose(T_world_standoff, seed);
     const double distance = (r.q - q_grasp).head<kArmDof>().norm();
     if (!r.converged) {
@@ -228,7 +225,7 @@ IkSolution IkSolver::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_s
   for (int s = 0; s < options_.seeds; ++s) {
     JointVector seed = StartConfiguration();
     if (s > 0)
-      for (int i = 0; i < kArmDof; ++i) seed[i] = Uniform(rng, lower_[i], upper_[i]);
+      for (int i = 0; i < kArmDof; ++i) seed[i] = UniformDraw(rng, lower_[i], upper_[i]);
     seed.tail<kDof - kArmDof>().setConstant(travel);
     const PoseResult grasp = SolvePose(T_world_grasp, seed);
     if (!grasp.converged) {

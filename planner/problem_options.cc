@@ -15,7 +15,9 @@ std::string ProblemOptions::Validate() const {
   if (finger_open_waypoints < 1) return "finger_open_waypoints must be >= 1";
   if (!(finger_tolerance_m > 0.0 && finger_tolerance_m < 0.045)) return "finger_tolerance_m must be in (0, 0.045)";
   if (const std::string m = margins.Validate(); !m.empty()) return m;
-  const double largest = std::max({margins.environment_m, margins.self_m, margins.gripper_target_m});
+  // A margin at or beyond the query distance could never be enforced: pairs are not seen that far out.
+  const double largest =
+      std::max({margins.environment_m, margins.self_m, margins.gripper_environment_m, margins.gripper_target_m});
   if (!(query_distance_m > largest && query_distance_m <= 0.3))
     return "query_distance_m must exceed every safety margin and be <= 0.3";
   return "";

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "planner/candidate_evaluator.h"
+#include "planner/seeded_draws.h"
 #include "planner/switchopt_rules.h"
 
 namespace switchopt {
@@ -86,7 +87,7 @@ class SwitchOptRun {
         CurrentTargetStagnated())
       return false;
     // Drawn at every decision point, so the exploration stream does not depend on the candidates' scores.
-    const bool explore = std::uniform_real_distribution<double>(0.0, 1.0)(ctx_.rng) < o_.epsilon_explore;
+    const bool explore = UniformDraw(ctx_.rng, 0.0, 1.0) < o_.epsilon_explore;
     CandidateScoring scoring;
     scoring.first_free = o_.full_seed ? 1 : std::max(1, n_ - s_t);
     scoring.cold_factor = std::exp(b_cold_ * h);

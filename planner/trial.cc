@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "planner/path_check.h"
+#include "planner/seeded_draws.h"
 #include "planner/strategy.h"
 
 namespace switchopt {
@@ -12,7 +13,7 @@ std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t s
   std::vector<int> order(count);
   std::iota(order.begin(), order.end(), 0);
   std::mt19937_64 rng(MixSeed(MixSeed(static_cast<uint64_t>(scene), HashString(object)), seed));
-  std::shuffle(order.begin(), order.end(), rng);
+  SeededShuffle(&order, rng);
   return order;
 }
 
@@ -72,6 +73,9 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
   GraspGeneratorOptions gen;
   gen.count = options.grasps;
   gen.seed = options.grasp_seed;
+  // The grasp set carries the standoff that the costs, the seed IK and the candidates' standoff poses use
+  // (GraspSet::WorldStandoff), so --standoff-m drives all of them through it.
+  gen.standoff_m = options.problem.standoff_m;
   const GraspSet grasps = GenerateGrasps(world, options.object, gen);
 
   const auto start = std::chrono::steady_clock::now();
