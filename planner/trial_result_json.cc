@@ -26,6 +26,7 @@ Trajectory TrajectoryFromJson(const json& rows, const char* field) {
       throw InputError(std::string("result field '") + field + "' rows must have " + std::to_string(kDof) + " values");
     JointVector q;
     for (int k = 0; k < kDof; ++k) {
+      if (!row[k].is_number()) throw InputError(std::string("result field '") + field + "' rows must hold numbers");
       q[k] = row[k].get<double>();
       if (!std::isfinite(q[k])) throw InputError(std::string("result field '") + field + "' has a non-finite value");
     }
@@ -138,7 +139,8 @@ TrialResult ParseTrialResult(const json& j) {
   if (j.contains("grasp_positions_world"))
     for (const json& p : j["grasp_positions_world"])
     {
-      if (!p.is_array() || p.size() != 3) throw InputError("result field 'grasp_positions_world' rows must have 3 values");
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+        throw InputError("result field 'grasp_positions_world' rows must have 3 numbers");
       r.grasp_positions_world.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
       if (!r.grasp_positions_world.back().allFinite())
         throw InputError("result field 'grasp_positions_world' has a non-finite value");

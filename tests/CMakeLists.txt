@@ -39,6 +39,23 @@ switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 # tools/: the command line, bench and report
 switchopt_cli_test(cli_test "" cli_test.cc)
 switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
+switchopt_cli_test(bad_input_test "" bad_input_test.cc)
+target_include_directories(bad_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Fuzz: mutated input files through the binary (tests/fuzz/). Labelled "fuzz", not "e2e": the sanitizer
+# pass of .ci/run runs it against its instrumented binary (a sanitizer report fails a case), with fewer
+# cases because everything runs several times slower there.
+if(SWITCHOPT_SANITIZE)
+  set(SWITCHOPT_FUZZ_CASES 40)
+else()
+  set(SWITCHOPT_FUZZ_CASES 100)
+endif()
+add_executable(fuzz_test fuzz_test.cc)
+target_link_libraries(fuzz_test PRIVATE switchopt_planner GTest::gtest_main)
+add_dependencies(fuzz_test switchopt)
+target_compile_definitions(fuzz_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>"
+                           FUZZ_CASES_PER_FILE=${SWITCHOPT_FUZZ_CASES})
+gtest_discover_tests(fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz TIMEOUT 900)
 
 # Benchmarks (Google Benchmark): they report what they measure; run by hand, never by ctest.
 if(SWITCHOPT_BENCHMARKS)
@@ -50,4 +67,9 @@ if(SWITCHOPT_BENCHMARKS)
     add_executable(${name} bench/${name}.cc)
     target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark_main)
   endforeach()
+  # Not a Google Benchmark: a longer fuzz run that prints its tally (tests/bench/fuzz_bench.cc).
+  add_executable(fuzz_bench bench/fuzz_bench.cc)
+  target_link_libraries(fuzz_bench PRIVATE switchopt_planner)
+  add_dependencies(fuzz_bench switchopt)
+  target_compile_definitions(fuzz_bench PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:switchopt>")
 endif()

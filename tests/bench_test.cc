@@ -172,6 +172,52 @@ TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
   EXPECT_EQ(ShortCells(trials, 1).size(), 2u);  // sugar box/switchopt and soup can/single are empty
 }
 
+// Every trial counts: a trial that threw is a failure with its own column, not a hidden exclusion.
+TEST(BenchReportTest, ErroredTrialsCountAsFailuresInTheirOwnColumn) {
+  std::vector<json> lines = HandMadeLines();
+  json errored = Line(10, "035_power_drill", "switchopt", 2, 0, 0, 0, false);
+  errored["error"] = "Ceres: out of memory";
+  errored["failure"] = "error";
+  lines.push_back(errored);
+  std::vector<TrialSummary> trials;
+  for (const json& j : lines) trials.push_back(SummaryFromJson(j));
+  const std::vector<MethodRow> rows = Aggregate(trials);
+  const MethodRow& all = FindRow(rows, "all", "switchopt");
+  EXPECT_EQ(all.trials, 5);
+  EXPECT_EQ(all.errors, 1);
+  EXPECT_EQ(all.no_grasp, 1);
+  EXPECT_EQ(all.best_merit.n, 3);  // merit only of the trials that produced a plan
+  EXPECT_NEAR(all.success_rate_all, 2.0 / 5, 1e-12);
+  EXPECT_NEAR(all.success_rate_planned, 2.0 / 3, 1e-12);
+  ReportInput input;
+  input.trials = trials;
+  EXPECT_NE(TableMarkdown(input, rows).find("| 40.0% | 5 | 1 | 1 |"), std::string::npos) << TableMarkdown(input, rows);
+}
+
+TEST(BenchReportTest, MissingKeysOfTheGridAreNamed) {
+  std::vector<TrialSummary> trials;
+  for (const json& j : HandMadeLines()) trials.push_back(SummaryFromJson(j));
+  // 3 (scene, object) pairs x 2 methods x 2 seeds = 12 keys, 5 recorded.
+  const std::vector<std::string> missing = MissingKeys(trials);
+  EXPECT_EQ(missing.size(), 7u);
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "10/035_power_drill/single/0"), missing.end());
+  EXPECT_EQ(std::find(missing.begin(), missing.end(), "10/035_power_drill/switchopt/0"), missing.end());
+}
+
+TEST(BenchReportTest, ReportRefusesAnIncompleteGridUnlessAllowed) {
+  const TempDir temp("incomplete");
+  const std::string dir = temp;
+  fs::create_directories(dir + "/r");
+  WriteLines(ResultsPath(dir + "/r"), HandMadeLines());
+  const RunResult refused = RunCli("report " + dir + "/r --no-plot", dir);
+  EXPECT_EQ(refused.code, 1) << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_NE(refused.err.find("7 keys missing"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir + "/r/table.md"));
+  EXPECT_EQ(RunCli("report " + dir + "/r --no-plot --allow-incomplete", dir).code, 0);
+  EXPECT_TRUE(fs::exists(dir + "/r/table.md"));
+}
+
 TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
   const TempDir temp("torn");
   const std::string dir = temp;

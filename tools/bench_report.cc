@@ -233,7 +233,7 @@ ReportInput ReadReportInput(const std::string& results_path) {
     in.tunings.insert(line.value("tuning", ""));
     in.code_versions.insert(line.value("code_version", "(not recorded)"));
     in.data_fingerprints.insert(line.value("data_fingerprint", "(not recorded)"));
-  });
+  }, /*warn=*/false);  // the report warns once, and only if it writes its tables
   return in;
 }
 

@@ -70,11 +70,16 @@ int RunReport(Flags& flags) {
   }
   if (min_trials > 0) {
     const std::vector<std::string> short_cells = ShortCells(input.trials, min_trials);
-    for (size_t i = 0; i < short_cells.size() && i < 20; ++i) std::fprintf(stderr, "  short: %s\n", short_cells[i].c_str());
+    std::string examples;
+    for (size_t i = 0; i < short_cells.size() && i < 3; ++i) examples += (i ? ", " : "") + short_cells[i];
     if (!short_cells.empty())
       throw std::runtime_error(std::to_string(short_cells.size()) + " (scene, object, method) cells have fewer than " +
-                               std::to_string(min_trials) + " trials; no table written");
+                               std::to_string(min_trials) + " trials (" + examples +
+                               (short_cells.size() > 3 ? ", ..." : "") + "); no table written");
   }
+  if (input.skipped_lines > 0)
+    std::fprintf(stderr, "warning: %s has %d torn or malformed lines, skipped (see table.md)\n", ResultsPath(dir).c_str(),
+                 input.skipped_lines);
   if (input.tunings.size() > 1)
     std::fprintf(stderr, "warning: %s mixes %zu tuning flag sets (see table.md)\n", ResultsPath(dir).c_str(), input.tunings.size());
   if (input.code_versions.size() > 1 || input.data_fingerprints.size() > 1)

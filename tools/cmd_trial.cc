@@ -56,6 +56,11 @@ int RunTrialCommand(Flags& flags) {
       exit_code = 1;
     }
   }
+  // The generator yields at most as many distinct grasps as its pool holds for the object; say so rather
+  // than let --grasps K suggest K candidates were planned over.
+  if (r.grasps < o.grasps)
+    std::printf("note: %s has only %d distinct grasp candidates; the trial used %d of the %d requested (--grasps)\n",
+                r.object.c_str(), r.grasps, r.grasps, o.grasps);
   std::printf("scene %d %s %s seed %lu: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
               "switches %zu initial %d final %d execution %s -> %s\n",
               r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed),

@@ -82,7 +82,7 @@ bool ResultsWriter::AppendLocked(const std::string& line_text, const std::string
   return appended;
 }
 
-int ForEachResult(const std::string& path, const std::function<void(const json&, int)>& visit) {
+int ForEachResult(const std::string& path, const std::function<void(const json&, int)>& visit, bool warn) {
   std::ifstream in(path);
   int skipped = 0, number = 0;
   for (std::string line; std::getline(in, line);) {
@@ -90,7 +90,8 @@ int ForEachResult(const std::string& path, const std::function<void(const json&,
     if (line.empty()) continue;  // the newline that ended a torn line
     const json j = ParseLine(line);
     if (j.is_discarded()) {
-      std::fprintf(stderr, "warning: %s line %d is not a complete result (torn write?); skipped, its trial will rerun\n",
+      if (warn)
+        std::fprintf(stderr, "warning: %s line %d is not a complete result (torn write?); skipped, its trial will rerun\n",
                    path.c_str(), number);
       ++skipped;
       continue;

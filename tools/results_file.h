@@ -38,9 +38,10 @@ class ResultsWriter {
 };
 
 // Calls visit(line_json, line_number) for every line of `path` that is a JSON object with a string "key";
-// warns on stderr about (and skips) the others. A missing file has no lines. Returns the number of skipped
-// lines.
-int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit);
+// skips the others, with a warning on stderr for each unless `warn` is false. A missing file has no lines.
+// Returns the number of skipped lines.
+int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit,
+                  bool warn = true);
 
 // Whether `path` holds a complete line for `key`; if it does and `line` is not null, *line gets it.
 // Parses only lines that mention the key, so it stays cheap on a large file (one call per `bench --one`).
