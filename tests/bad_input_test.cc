@@ -194,6 +194,14 @@ TEST_F(BadInputTest, BenchFoldersHaveOneWriterAndOneIdentity) {
   ExpectRefused(grid + "2", {"other code"});
   EXPECT_EQ(Run("bench --one 10/024_bowl/single/1 --allow-mixed-code --out " + out).exit_code, 0);
   ExpectRefused("bench --one 10/024_bowl/single/2 --grasps 20 --allow-mixed-code --out " + out, {"other tuning"});
+
+  // Results from before code_version existed are other code too, and do not get this run's identity.
+  const std::string legacy = dir_ + "/legacy";
+  fs::create_directories(legacy);
+  WriteText(legacy + "/results.jsonl",
+            std::regex_replace(ReadText(out + "/results.jsonl"), std::regex(",\"code_version\":\"[^\"]*\""), ""));
+  ExpectRefused("bench --scenes 10 --objects 024_bowl --methods single --trials 1 --out " + legacy, {"line 1", "other code"});
+  EXPECT_FALSE(fs::exists(legacy + "/experiment.json"));
 }
 
 // GNU parallel or a Slurm array may start one key twice at once: it is recorded once.

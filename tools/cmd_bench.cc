@@ -100,7 +100,7 @@ std::set<std::string> RecordedKeys(const std::string& dir, const ExperimentId& i
   ForEachResult(ResultsPath(dir), [&](const nlohmann::json& j, int number) {
     if (const std::string why = IdentityMismatch(j, id, allow_mixed_code); !why.empty())
       throw UsageError(ResultsPath(dir) + " line " + std::to_string(number) + " holds a result of " + why +
-                       "; use another --out" + (why.rfind("other tuning", 0) == 0 ? "" : " or --allow-mixed-code"));
+                       MismatchAdvice(why));
     keys.insert(j["key"].get<std::string>());
   });
   return keys;
@@ -131,7 +131,7 @@ int RunOne(const std::string& key_text, const std::string& dir, const BenchSetti
   nlohmann::json recorded;
   if (FindResult(ResultsPath(dir), trial.Key(), &recorded)) {
     if (const std::string why = IdentityMismatch(recorded, settings.id, allow_mixed_code); !why.empty())
-      throw UsageError(trial.Key() + " is recorded in " + dir + " as a result of " + why);
+      throw UsageError(trial.Key() + " is recorded in " + dir + " as a result of " + why + MismatchAdvice(why));
     std::fprintf(stderr, "%s: already in %s, skipped\n", trial.Key().c_str(), ResultsPath(dir).c_str());
     return 0;
   }
@@ -148,8 +148,9 @@ int RunGrid(const std::vector<BenchTrial>& trials, const std::map<int, std::uniq
             const std::string& dir, const BenchSettings& settings, bool allow_mixed_code) {
   PrepareOutputDir(dir, "--out");
   const FolderLock lock(dir, FolderLock::Mode::kExclusive);  // held until every trial is recorded
-  ClaimExperimentFolder(dir, settings.id, allow_mixed_code);
+  // The lines first: a folder of older results must not be stamped with this run's identity.
   const std::set<std::string> done = RecordedKeys(dir, settings.id, allow_mixed_code);
+  ClaimExperimentFolder(dir, settings.id, allow_mixed_code);
   std::vector<BenchTrial> todo;
   for (const BenchTrial& t : trials)
     if (!done.count(t.Key())) todo.push_back(t);

@@ -84,6 +84,10 @@ std::string IdentityMismatch(const nlohmann::json& line, const ExperimentId& id,
   return "";
 }
 
+std::string MismatchAdvice(const std::string& why) {
+  return std::string("; use another --out") + (why.rfind("other tuning", 0) == 0 ? "" : " or --allow-mixed-code");
+}
+
 void ClaimExperimentFolder(const std::string& dir, const ExperimentId& id, bool allow_mixed_code) {
   const std::string path = ExperimentPath(dir);
   if (CreateExclusively(path, IdJson(id).dump() + "\n")) return;
@@ -91,8 +95,7 @@ void ClaimExperimentFolder(const std::string& dir, const ExperimentId& id, bool 
   if (recorded.is_discarded() || !recorded.is_object())
     throw UsageError(path + " is not a JSON object; this folder's identity is unknown, use another --out");
   if (const std::string why = IdentityMismatch(recorded, id, allow_mixed_code); !why.empty())
-    throw UsageError(dir + " holds results of " + why + "; use another --out" +
-                     (why.rfind("other tuning", 0) == 0 ? "" : " or --allow-mixed-code"));
+    throw UsageError(dir + " holds results of " + why + MismatchAdvice(why));
 }
 
 }  // namespace switchopt

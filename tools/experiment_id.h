@@ -32,6 +32,9 @@ void StampLine(const ExperimentId& id, nlohmann::json* line);
 // Other code or data is accepted when `allow_mixed_code`; other tuning never is.
 std::string IdentityMismatch(const nlohmann::json& line, const ExperimentId& id, bool allow_mixed_code);
 
+// What to do about a mismatch `why` (from IdentityMismatch): "; use another --out[ or --allow-mixed-code]".
+std::string MismatchAdvice(const std::string& why);
+
 // Creates DIR/experiment.json for `id` if absent (atomically: one of many concurrent writers wins), else
 // checks `id` against it. Throws UsageError (exit 2) on a mismatch; std::runtime_error on I/O errors.
 void ClaimExperimentFolder(const std::string& dir, const ExperimentId& id, bool allow_mixed_code);
