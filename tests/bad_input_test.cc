@@ -152,6 +152,8 @@ TEST_F(BadInputTest, OutputFoldersAreCheckedBeforeAnyTrialRuns) {
   ExpectRefused("trial --out '' --no-execute", {"--out", "empty"});
   ExpectRefused("trial --out /proc/no_such_dir --no-execute", {"--out", "/proc/no_such_dir"});
   ExpectRefused("bench --list --out " + dir_ + "/a_file", {"--out", "not a directory"});
+  ExpectRefused("grasps --scene 10 --object 035_power_drill --out " + dir_, {"--out", "must name a file"});
+  ExpectRefused("grasps --scene 10 --object 035_power_drill --out " + dir_ + "/a_file/g.json", {"--out", "not a directory"});
 }
 
 TEST_F(BadInputTest, StrayWordsTrailingCommasAndJointsOutsideLimitsAreRefused) {
