@@ -132,26 +132,26 @@ TEST(BenchReportTest, AggregatesLikeTableOneByHand) {
   EXPECT_NEAR(all.time_to_best_ms.std, 100, 1e-9);
   EXPECT_NEAR(all.time_to_finish_ms.mean, 2000, 1e-9);
   EXPECT_NEAR(all.time_to_finish_ms.median, 2000, 1e-9);
-  EXPECT_NEAR(all.success_rate, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(all.success_rate_planned, 2.0 / 3, 1e-12);
   EXPECT_NEAR(all.success_rate_all, 2.0 / 4, 1e-12);
 
   const MethodRow& drill = FindRow(rows, "scene:10/object:035_power_drill", "switchopt");
   EXPECT_EQ(drill.trials, 2);
   EXPECT_NEAR(drill.time_to_finish_ms.median, 2000, 1e-9);  // even count: mean of the middle two
-  EXPECT_NEAR(drill.success_rate, 1.0, 1e-12);
+  EXPECT_NEAR(drill.success_rate_planned, 1.0, 1e-12);
   const MethodRow& can = FindRow(rows, "scene:10/object:005_tomato_soup_can", "switchopt");
   EXPECT_EQ(can.no_grasp, 1);
   EXPECT_EQ(can.best_merit.std, 0);  // one trial with a grasp
   const MethodRow& single = FindRow(rows, "scene:25", "single");
   EXPECT_EQ(single.trials, 1);
-  EXPECT_NEAR(single.success_rate, 0.0, 1e-12);
+  EXPECT_NEAR(single.success_rate_planned, 0.0, 1e-12);
   EXPECT_THROW(FindRow(rows, "scene:25", "switchopt"), std::runtime_error);
 
   // Table I order within a group: single before switchopt.
   EXPECT_EQ(rows[0].method, "single");
   EXPECT_EQ(rows[1].method, "switchopt");
   const std::string md = TableMarkdown(input, rows);
-  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 0.0300 ± 0.0265 | 200.0 ± 100.0 | 2000.0 ± 1000.0 | 2000.0 | 66.7% | 4 | 1 |"),
+  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 0.0300 ± 0.0265 | 200.0 ± 100.0 | 2000.0 ± 1000.0 | 2000.0 | 50.0% | 4 | 1 | 0 |"),
             std::string::npos) << md;
   EXPECT_NE(md.find("### Scene 10, 035_power_drill"), std::string::npos);
   const std::string csv = TableCsv(rows);
@@ -172,6 +172,52 @@ TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
   EXPECT_EQ(ShortCells(trials, 1).size(), 2u);  // sugar box/switchopt and soup can/single are empty
 }
 
+// Every trial counts: a trial that threw is a failure with its own column, not a hidden exclusion.
+TEST(BenchReportTest, ErroredTrialsCountAsFailuresInTheirOwnColumn) {
+  std::vector<json> lines = HandMadeLines();
+  json errored = Line(10, "035_power_drill", "switchopt", 2, 0, 0, 0, false);
+  errored["error"] = "Ceres: out of memory";
+  errored["failure"] = "error";
+  lines.push_back(errored);
+  std::vector<TrialSummary> trials;
+  for (const json& j : lines) trials.push_back(SummaryFromJson(j));
+  const std::vector<MethodRow> rows = Aggregate(trials);
+  const MethodRow& all = FindRow(rows, "all", "switchopt");
+  EXPECT_EQ(all.trials, 5);
+  EXPECT_EQ(all.errors, 1);
+  EXPECT_EQ(all.no_grasp, 1);
+  EXPECT_EQ(all.best_merit.n, 3);  // merit only of the trials that produced a plan
+  EXPECT_NEAR(all.success_rate_all, 2.0 / 5, 1e-12);
+  EXPECT_NEAR(all.success_rate_planned, 2.0 / 3, 1e-12);
+  ReportInput input;
+  input.trials = trials;
+  EXPECT_NE(TableMarkdown(input, rows).find("| 40.0% | 5 | 1 | 1 |"), std::string::npos) << TableMarkdown(input, rows);
+}
+
+TEST(BenchReportTest, MissingKeysOfTheGridAreNamed) {
+  std::vector<TrialSummary> trials;
+  for (const json& j : HandMadeLines()) trials.push_back(SummaryFromJson(j));
+  // 3 (scene, object) pairs x 2 methods x 2 seeds = 12 keys, 5 recorded.
+  const std::vector<std::string> missing = MissingKeys(trials);
+  EXPECT_EQ(missing.size(), 7u);
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "10/035_power_drill/single/0"), missing.end());
+  EXPECT_EQ(std::find(missing.begin(), missing.end(), "10/035_power_drill/switchopt/0"), missing.end());
+}
+
+TEST(BenchReportTest, ReportRefusesAnIncompleteGridUnlessAllowed) {
+  const TempDir temp("incomplete");
+  const std::string dir = temp;
+  fs::create_directories(dir + "/r");
+  WriteLines(ResultsPath(dir + "/r"), HandMadeLines());
+  const RunResult refused = RunCli("report " + dir + "/r --no-plot", dir);
+  EXPECT_EQ(refused.code, 1) << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_NE(refused.err.find("7 keys missing"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir + "/r/table.md"));
+  EXPECT_EQ(RunCli("report " + dir + "/r --no-plot --allow-incomplete", dir).code, 0);
+  EXPECT_TRUE(fs::exists(dir + "/r/table.md"));
+}
+
 TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
   const TempDir temp("torn");
   const std::string dir = temp;
@@ -185,15 +231,20 @@ TEST(ResultsFileTest, TornLastLineIsSkippedAndRepairedOnAppend) {
   ReportInput input = ReadReportInput(ResultsPath(dir));
   EXPECT_EQ(input.trials.size(), 2u);
   EXPECT_EQ(input.skipped_lines, 1);
-  std::string tuning;
-  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[1]["key"], &tuning));
-  EXPECT_FALSE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));  // the torn trial is not done
+  json found;
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[1]["key"], &found));
+  EXPECT_EQ(found, lines[1]);
+  EXPECT_FALSE(FindResult(ResultsPath(dir), lines[2]["key"], nullptr));  // the torn trial is not done
 
   ResultsWriter(ResultsPath(dir)).Append(lines[2]);  // the rerun of the torn trial
   input = ReadReportInput(ResultsPath(dir));
   EXPECT_EQ(input.trials.size(), 3u) << "the append must not be glued to the torn line";
   EXPECT_EQ(input.skipped_lines, 1);
-  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[2]["key"], &tuning));
+  EXPECT_TRUE(FindResult(ResultsPath(dir), lines[2]["key"], nullptr));
+  // A second writer of the same key (two `bench --one` of one key at once) records nothing.
+  EXPECT_FALSE(ResultsWriter(ResultsPath(dir)).AppendUnlessRecorded(lines[2], lines[2]["key"]));
+  EXPECT_EQ(ReadReportInput(ResultsPath(dir)).trials.size(), 3u);
+  EXPECT_EQ(ReadReportInput(ResultsPath(dir)).duplicates, 0);
 }
 
 TEST(BenchTrialsTest, KeysRoundTripAndEveryMethodSharesTheSeed) {
@@ -215,7 +266,7 @@ const std::string kFastFlags = " --grasps 20 --n-it 30 --max-steps 40";
 
 std::map<std::string, json> ResultsByKey(const std::string& dir) {
   std::map<std::string, json> out;
-  ForEachResult(ResultsPath(dir), [&](const json& j) { out[j["key"]] = j; });
+  ForEachResult(ResultsPath(dir), [&](const json& j, int) { out[j["key"]] = j; });
   return out;
 }
 

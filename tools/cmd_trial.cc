@@ -9,6 +9,7 @@
 #include "planner/arm_trial.h"
 #include "planner/trial_result_json.h"
 #include "tools/commands.h"
+#include "tools/output_dir.h"
 #include "tools/trial_flags.h"
 #include "tools/trial_outputs.h"
 
@@ -37,13 +38,13 @@ int RunTrialCommand(Flags& flags) {
   flags.Finish();
   if (render && no_execute) throw UsageError("--render shows the execution: it cannot go with --no-execute");
 
+  PrepareOutputDir(out_dir, "--out");  // before the trial: a bad --out must not cost a whole trial
   const TrialWorlds worlds(o.scene, o.arm, o.problem.query_distance_m);
   TrialResult r = RunArmTrial(worlds, o);
   const World& world = worlds.Get(r.arm);  // the arm of the answer
   ExecutionResult execution;
   if (!no_execute) execution = ExecuteTrial(world, &r);
 
-  std::filesystem::create_directories(out_dir);
   WriteText(out_dir + "/result.json", ToJson(r, false).dump(1) + "\n");
   WriteText(out_dir + "/merit.csv", MeritCsv(r));
   int exit_code = 0;
@@ -55,6 +56,11 @@ int RunTrialCommand(Flags& flags) {
       exit_code = 1;
     }
   }
+  // The generator yields at most as many distinct grasps as its pool holds for the object; say so rather
+  // than let --grasps K suggest K candidates were planned over.
+  if (r.grasps < o.grasps)
+    std::printf("note: %s has only %d distinct grasp candidates; the trial used %d of the %d requested (--grasps)\n",
+                r.object.c_str(), r.grasps, r.grasps, o.grasps);
   std::printf("scene %d %s %s seed %lu arm %s: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
               "switches %zu initial %d final %d execution %s -> %s\n",
               r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed), r.arm.c_str(),
