@@ -94,9 +94,9 @@ TEST_F(BadInputTest, TruncatedEmptyRepeatedAndGeomlessScenesAreBadInput) {
   ExpectRefused(kFk, {"scene_10.xml"});
   WriteText(scene(), "");
   ExpectRefused(kFk, {"scene_10.xml", "empty"});
-  WriteText(scene(), std::regex_replace(text, std::regex("name=\"024_bowl/base\""), "name=\"024_bowl/wall\""));
+  WriteText(scene(), std::regex_replace(text, std::regex("name=\"024_bowl/wall_01\""), "name=\"024_bowl/wall_00\""));
   ExpectRefused(kFk, {"scene_10.xml", "repeated name"});
-  WriteText(scene(), std::regex_replace(text, std::regex("<geom name=\"024_bowl/[a-z]+\"[^>]*>"), ""));
+  WriteText(scene(), std::regex_replace(text, std::regex("<geom name=\"024_bowl/[a-z_0-9]+\"[^>]*>"), ""));
   ExpectRefused(kFk, {"scene_10.xml", "024_bowl"});
 }
 
@@ -175,7 +175,8 @@ TEST_F(BadInputTest, ListedCommandsKeepTheDataDirectory) {
 // One grid bench per folder; a folder written by other code is not extended without --allow-mixed-code.
 TEST_F(BadInputTest, BenchFoldersHaveOneWriterAndOneIdentity) {
   const std::string out = dir_ + "/b";
-  const std::string grid = "bench --scenes 10 --objects 024_bowl --methods single --out " + out + " --trials ";
+  // Scene 10's sugar box is out of the right arm's reach: a fast recorded failure.
+  const std::string grid = "bench --scenes 10 --objects 004_sugar_box --arm right --methods single --out " + out + " --trials ";
   fs::create_directories(out);
   {
     const int fd = open((out + "/bench.lock").c_str(), O_RDWR | O_CREAT, 0644);
@@ -184,7 +185,7 @@ TEST_F(BadInputTest, BenchFoldersHaveOneWriterAndOneIdentity) {
     ExpectRefused(grid + "1", {"being written by another bench", "4242"});
     close(fd);  // the holder is gone: its lock goes with it
   }
-  const CliOutcome first = Run(grid + "1");  // the bowl has no reachable grasp: a fast recorded failure
+  const CliOutcome first = Run(grid + "1");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(ReadText(out + "/results.jsonl").find("\"failure\":\"no_reachable_grasp\""), std::string::npos);
   EXPECT_NE(ReadText(out + "/results.jsonl").find("\"code_version\":"), std::string::npos);
@@ -192,24 +193,25 @@ TEST_F(BadInputTest, BenchFoldersHaveOneWriterAndOneIdentity) {
   std::string identity = ReadText(out + "/experiment.json");
   identity = std::regex_replace(identity, std::regex("\"code_version\":\"[^\"]*\""), "\"code_version\":\"other\"");
   WriteText(out + "/experiment.json", identity);
-  ExpectRefused("bench --one 10/024_bowl/single/1 --out " + out, {"other code", "--allow-mixed-code"});
+  ExpectRefused("bench --one 10/004_sugar_box/single/1 --arm right --out " + out, {"other code", "--allow-mixed-code"});
   ExpectRefused(grid + "2", {"other code"});
-  EXPECT_EQ(Run("bench --one 10/024_bowl/single/1 --allow-mixed-code --out " + out).exit_code, 0);
-  ExpectRefused("bench --one 10/024_bowl/single/2 --grasps 20 --allow-mixed-code --out " + out, {"other tuning"});
+  EXPECT_EQ(Run("bench --one 10/004_sugar_box/single/1 --arm right --allow-mixed-code --out " + out).exit_code, 0);
+  ExpectRefused("bench --one 10/004_sugar_box/single/2 --arm right --grasps 20 --allow-mixed-code --out " + out, {"other tuning"});
 
   // Results from before code_version existed are other code too, and do not get this run's identity.
   const std::string legacy = dir_ + "/legacy";
   fs::create_directories(legacy);
   WriteText(legacy + "/results.jsonl",
             std::regex_replace(ReadText(out + "/results.jsonl"), std::regex(",\"code_version\":\"[^\"]*\""), ""));
-  ExpectRefused("bench --scenes 10 --objects 024_bowl --methods single --trials 1 --out " + legacy, {"line 1", "other code"});
+  ExpectRefused("bench --scenes 10 --objects 004_sugar_box --arm right --methods single --trials 1 --out " + legacy,
+                {"line 1", "other code"});
   EXPECT_FALSE(fs::exists(legacy + "/experiment.json"));
 }
 
 // GNU parallel or a Slurm array may start one key twice at once: it is recorded once.
 TEST_F(BadInputTest, ConcurrentBenchOneOfOneKeyRecordsItOnce) {
   const std::string out = dir_ + "/c";
-  const std::string one = std::string(SWITCHOPT_BINARY) + " bench --one 10/024_bowl/single/0 --out " + out + " 2>/dev/null";
+  const std::string one = std::string(SWITCHOPT_BINARY) + " bench --one 10/004_sugar_box/single/0 --arm right --out " + out + " 2>/dev/null";
   const std::string both = "(" + one + " & " + one + " & " + one + " & wait)";
   ASSERT_EQ(WEXITSTATUS(std::system(both.c_str())), 0);
   const std::string lines = ReadText(out + "/results.jsonl");
