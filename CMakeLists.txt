@@ -38,6 +38,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL 1.5.2 (the OMPL peers, planner/ompl_*). Its config has no imported target; OMPL_LIBRARIES names the
+# Boost serialization/filesystem/system libraries by path (libompl-dev does not depend on their -dev
+# packages: tools/setup.sh installs them). Its pkg-config file is broken in this version. The include list
+# carries /usr/include, which as -isystem would break libstdc++'s #include_next: it is dropped.
+find_package(ompl REQUIRED)
+set(SWITCHOPT_OMPL_INCLUDE_DIRS ${OMPL_INCLUDE_DIRS})
+list(REMOVE_ITEM SWITCHOPT_OMPL_INCLUDE_DIRS "/usr/include")
 
 # Where the project's own data (URDF, scene files) lives; SWITCHOPT_DATA_DIR in the environment overrides it.
 add_compile_definitions(SWITCHOPT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

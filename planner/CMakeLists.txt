@@ -10,9 +10,13 @@ add_library(switchopt_optimizer STATIC
 target_include_directories(switchopt_optimizer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(switchopt_optimizer PUBLIC switchopt_sim Ceres::ceres)
 
-# --- switchopt_planner: trials, the strategies (Single-Goal, Multi-Goal, SwitchOpt + ablations), results.
+# --- switchopt_planner: trials, the strategies (Single-Goal, Multi-Goal, SwitchOpt + ablations, the OMPL
+# peers), path metrics, results.
 add_library(switchopt_planner STATIC
-  trial_options.cc trial_result_json.cc trial_context.cc path_check.cc strategy_baselines.cc
-  switchopt_rules.cc candidate_evaluator.cc switchopt_strategy.cc trial.cc)
+  trial_options.cc trial_result_json.cc trial_context.cc path_check.cc path_metrics.cc strategy_baselines.cc
+  switchopt_rules.cc candidate_evaluator.cc switchopt_strategy.cc trial.cc
+  clearance_checker.cc path_resample.cc ompl_seeded.cc ompl_space.cc transit_planner.cc ompl_strategy.cc)
 target_include_directories(switchopt_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(switchopt_planner PUBLIC switchopt_optimizer switchopt_grasp nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(switchopt_planner SYSTEM PUBLIC ${SWITCHOPT_OMPL_INCLUDE_DIRS})
+target_link_libraries(switchopt_planner PUBLIC switchopt_optimizer switchopt_grasp nlohmann_json::nlohmann_json
+  Threads::Threads ${OMPL_LIBRARIES})

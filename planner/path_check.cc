@@ -5,6 +5,17 @@
 
 namespace switchopt {
 
+int SegmentSampleCount(Kinematics& kin, int site, const JointVector& a, const JointVector& b,
+                       const PathCheckOptions& options) {
+  kin.SetConfiguration(a);
+  const Eigen::Vector3d p0 = kin.FramePose(site).position;
+  kin.SetConfiguration(b);
+  const double cart = (kin.FramePose(site).position - p0).norm();
+  const double joint = (b - a).cwiseAbs().maxCoeff();
+  return std::max({1, static_cast<int>(std::ceil(joint / options.max_joint_step_rad)),
+                   static_cast<int>(std::ceil(cart / options.max_cartesian_step_m))});
+}
+
 PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const PathCheckOptions& options) {
   PathCheck out;
   out.min_distance_m = evaluator.options().query_distance_m;
@@ -13,13 +24,7 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
   const int site = world.FrameSite(kGraspFrame);
   std::vector<ContactPair> pairs;
   for (size_t i = 0; i + 1 < x.size(); ++i) {
-    kin.SetConfiguration(x[i]);
-    const Eigen::Vector3d p0 = kin.FramePose(site).position;
-    kin.SetConfiguration(x[i + 1]);
-    const double cart = (kin.FramePose(site).position - p0).norm();
-    const double joint = (x[i + 1] - x[i]).cwiseAbs().maxCoeff();
-    const int n = std::max({1, static_cast<int>(std::ceil(joint / options.max_joint_step_rad)),
-                            static_cast<int>(std::ceil(cart / options.max_cartesian_step_m))});
+    const int n = SegmentSampleCount(kin, site, x[i], x[i + 1], options);
     double first_t = -1, deepest_t = -1, deepest = 0;
     for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
       const double t = static_cast<double>(k) / n;

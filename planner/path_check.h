@@ -27,6 +27,12 @@ struct PathCheck {
   std::vector<std::pair<int, double>> collisions;
 };
 
+// Samples the straight segment a -> b needs (>= 1): enough that no joint moves more than max_joint_step_rad
+// and the frame at `site` no more than max_cartesian_step_m (its end-to-end displacement) per sample.
+// Leaves `kin` at b. Every checker of straight segments (this one, OMPL's motion validator) uses it.
+int SegmentSampleCount(Kinematics& kin, int site, const JointVector& a, const JointVector& b,
+                       const PathCheckOptions& options);
+
 // A sample collides when some robot-scene or robot-self pair penetrates (distance < 0). The target object
 // counts like any other body: closing on it happens after the plan, in execution.
 PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const PathCheckOptions& options = {});

@@ -15,6 +15,9 @@ class Strategy {
   // Runs the method from the initial target ctx.candidate_order.front() (reachable) to its own stopping
   // rule. Returns the termination reason. The trial's answer is ctx.recorder.best().
   virtual std::string Run(TrialContext& ctx) = 0;
+  // Whether the trial's path repair (TrialOptions::repair_rounds, SQP steps) may continue from the answer:
+  // not for the sampling-based peers, whose answer is the planner's own.
+  virtual bool RepairsPath() const { return true; }
 };
 
 // Single-Goal TrajOpt: the initial target, optimized until stagnation.
@@ -30,7 +33,8 @@ class MultiGoalStrategy : public Strategy {
   std::string Run(TrialContext& ctx) override;
 };
 
-// "single", "multi", "switchopt", "switchopt-noexplore", "switchopt-fullseed".
+// MethodNames(): "single", "multi", "switchopt", "switchopt-noexplore", "switchopt-fullseed", and the
+// OMPL peers "ompl", "ompl-sequential" (planner/ompl_strategy.h).
 std::unique_ptr<Strategy> MakeStrategy(const std::string& method);
 
 }  // namespace switchopt

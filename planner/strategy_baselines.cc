@@ -1,5 +1,6 @@
 #include <stdexcept>
 
+#include "planner/ompl_strategy.h"
 #include "planner/strategy.h"
 #include "planner/switchopt_strategy.h"
 
@@ -30,6 +31,8 @@ std::unique_ptr<Strategy> MakeStrategy(const std::string& method) {
   if (method == "multi") return std::make_unique<MultiGoalStrategy>();
   if (method == "switchopt" || method == "switchopt-noexplore" || method == "switchopt-fullseed")
     return std::make_unique<SwitchOptStrategy>();
+  if (method == "ompl") return std::make_unique<OmplGoalSetStrategy>();
+  if (method == "ompl-sequential") return std::make_unique<OmplSequentialStrategy>();
   throw std::invalid_argument("unknown method '" + method + "'");
 }
 

@@ -4,15 +4,11 @@
 #include <stdexcept>
 
 namespace switchopt {
-namespace {
 
-// Before the standoff the gripper keeps the environment clearance from the target too.
 CollisionMargins ApproachMargins(CollisionMargins m) {
   m.gripper_target_m = m.gripper_environment_m;
   return m;
 }
-
-}  // namespace
 
 TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOptions& options,
                                          const std::string& target_object)

@@ -22,6 +22,10 @@
 
 namespace switchopt {
 
+// The clearances before the standoff waypoint: the gripper keeps the environment clearance from the target
+// too (the grasp clearance, options.margins as given, applies from the standoff on).
+CollisionMargins ApproachMargins(CollisionMargins m);
+
 struct WaypointState {
   JointVector q = JointVector::Zero();
   Pose T_world_grasp;

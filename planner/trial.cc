@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "planner/path_check.h"
+#include "planner/path_metrics.h"
 #include "planner/strategy.h"
 
 namespace switchopt {
@@ -62,6 +63,10 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
   r->min_distance_m = check.min_distance_m;
   r->first_collision = check.first_collision;
   r->success = r->final_merit <= o.success_merit && check.collision_free;
+  const PathMetrics metrics = MeasurePath(solver.evaluator().world(), best.x);
+  r->joint_path_length = metrics.joint_length;
+  r->cartesian_path_length_m = metrics.cartesian_length_m;
+  r->max_joint_jerk = metrics.max_joint_jerk;
 }
 
 }  // namespace
@@ -93,8 +98,9 @@ TrialResult RunTrial(const World& world, const TrialOptions& options) {
   TrialContext ctx{world, grasps, ik, solver, recorder, rng, options, order};
   r.initial_target = grasps.grasps[order.front()].index;
   r.initial_trajectory = ctx.Seed(order.front());
-  r.termination = MakeStrategy(options.method)->Run(ctx);
-  if (const int rounds = RepairPath(options, recorder, solver); rounds > 0)
+  const std::unique_ptr<Strategy> strategy = MakeStrategy(options.method);
+  r.termination = strategy->Run(ctx);
+  if (const int rounds = strategy->RepairsPath() ? RepairPath(options, recorder, solver) : 0; rounds > 0)
     r.termination += "+repair" + std::to_string(rounds);
   r.time_to_finish_ms = recorder.ElapsedMs();
   r.reachable_checked = ik.computed();

@@ -7,8 +7,20 @@ namespace switchopt {
 
 const std::vector<std::string>& MethodNames() {
   static const std::vector<std::string> names = {"single", "multi", "switchopt", "switchopt-noexplore",
-                                                 "switchopt-fullseed"};
+                                                 "switchopt-fullseed", "ompl", "ompl-sequential"};
   return names;
+}
+
+std::string MethodList() {
+  std::string list;
+  for (const std::string& m : MethodNames()) list += (list.empty() ? "" : ", ") + m;
+  return list;
+}
+
+std::string OmplOptions::Validate() const {
+  for (double t : {goal_set_time_s, candidate_time_s, total_time_s, simplify_time_s})
+    if (!(t > 0 && t <= 3600)) return "OMPL time budgets must be in (0, 3600] s";
+  return "";
 }
 
 std::string SwitchOptOptions::Validate() const {
@@ -25,12 +37,12 @@ std::string SwitchOptOptions::Validate() const {
 
 std::string TrialOptions::Validate() const {
   if (std::find(MethodNames().begin(), MethodNames().end(), method) == MethodNames().end())
-    return "unknown method '" + method + "' (single, multi, switchopt, switchopt-noexplore, switchopt-fullseed)";
+    return "unknown method '" + method + "' (" + MethodList() + ")";
   if (grasps < 1 || grasps > 5000) return "grasps must be in [1, 5000]";
   if (repair_rounds < 0 || repair_rounds > 100) return "repair_rounds must be in [0, 100]";
   if (threads < 0 || threads > 256) return "threads must be in [0, 256]";
   if (!(success_merit > 0)) return "success merit threshold must be > 0";
-  for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate()})
+  for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate(), ompl.Validate()})
     if (!e.empty()) return e;
   return "";
 }

@@ -7,14 +7,16 @@
 
 #include "planner/grasp_generator.h"
 #include "planner/ik.h"
+#include "planner/ompl_options.h"
 #include "planner/problem_options.h"
 #include "planner/sqp_solver.h"
 #include "planner/switchopt_options.h"
 
 namespace switchopt {
 
-// The methods of paper §III-C.
-const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed
+// The methods of paper §III-C, then the OMPL peers (planner/ompl_strategy.h).
+const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed, ompl, ompl-sequential
+std::string MethodList();                       // the names above, comma-separated (error messages)
 
 struct TrialOptions {
   int scene = 10;
@@ -33,6 +35,7 @@ struct TrialOptions {
   SqpOptions sqp;
   IkOptions ik;
   SwitchOptOptions switchopt;
+  OmplOptions ompl;              // --method ompl / ompl-sequential only
   std::string Validate() const;  // "" if valid, else a one-line reason
 };
 

@@ -60,6 +60,11 @@ struct TrialResult {
   std::string termination;
   int decision_points = 0, candidate_evaluations = 0;  // SwitchOpt's candidate scoring (0 for baselines)
   double candidate_eval_ms = 0;
+  // The answer's execution cost (planner/path_metrics.h), every method alike; NaN when read from a result
+  // written before these fields existed.
+  double joint_path_length = 0;        // rad (torso, fingers: m), Euclidean over the planning joints
+  double cartesian_path_length_m = 0;  // grasping frame, world frame
+  double max_joint_jerk = 0;           // rad/s^3 (m/s^3), the executor's time parameterization
   Trajectory trajectory;             // the final (best-restored) trajectory
   Trajectory initial_trajectory;     // the first seed (for plan.png)
   std::vector<IterationRecord> history;

@@ -1,6 +1,7 @@
 #include "planner/trial_result_json.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -84,6 +85,9 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"decision_points", r.decision_points},
             {"candidate_evaluations", r.candidate_evaluations},
             {"candidate_eval_ms", r.candidate_eval_ms},
+            {"joint_path_length", r.joint_path_length},
+            {"cartesian_path_length_m", r.cartesian_path_length_m},
+            {"max_joint_jerk", r.max_joint_jerk},
             {"trajectory", TrajectoryJson(r.trajectory)},
             {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
             {"error", r.error}};
@@ -129,6 +133,10 @@ TrialResult TrialResultFromJson(const json& j) {
   if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.joint_path_length = j.value("joint_path_length", nan);
+  r.cartesian_path_length_m = j.value("cartesian_path_length_m", nan);
+  r.max_joint_jerk = j.value("max_joint_jerk", nan);
   if (j.contains("history"))
     for (const json& h : j["history"])
       r.history.push_back({h[0].get<int>(), h[1].get<double>(), h[2].get<double>(), h[3].get<double>(),

@@ -89,13 +89,7 @@ class GraspRun {
     start_z_ = session_.data()->qpos[target_qpos_z_];
   }
 
-  TimingLimits Limits() const {
-    TimingLimits l;
-    l.max_velocity = world_.velocity_limits() * options_.velocity_scale;
-    l.max_acceleration = options_.max_acceleration;
-    l.min_segment_duration_s = options_.min_segment_duration_s;
-    return l;
-  }
+  TimingLimits Limits() const { return ExecutionTimingLimits(world_, options_); }
 
   // Tracks `ref` for duration_s; returns the reference at the end of the phase.
   JointVector RunPhase(const char* phase, double duration_s, const Reference& ref) {
@@ -257,6 +251,14 @@ std::string ExecutionOptions::Validate() const {
         Check(max_reported_collisions >= 0, "max_reported_collisions must be >= 0")})
     if (!e.empty()) return "ExecutionOptions: " + e;
   return "";
+}
+
+TimingLimits ExecutionTimingLimits(const World& world, const ExecutionOptions& options) {
+  TimingLimits l;
+  l.max_velocity = world.velocity_limits() * options.velocity_scale;
+  l.max_acceleration = options.max_acceleration;
+  l.min_segment_duration_s = options.min_segment_duration_s;
+  return l;
 }
 
 ExecutionResult ExecuteGrasp(const World& world, const std::vector<JointVector>& waypoints,

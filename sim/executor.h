@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/trajectory_timing.h"
 #include "sim/world.h"
 
 namespace switchopt {
@@ -72,6 +73,9 @@ struct ExecutionResult {
   double real_time_factor = 0.0;               // sim_time_s / wall_time_s
   std::vector<ExecutionFrame> frames;          // at options.record_fps, plus the final state
 };
+
+// The time parameterization ExecuteGrasp gives a plan (sim/trajectory_timing.h) under `options`.
+TimingLimits ExecutionTimingLimits(const World& world, const ExecutionOptions& options);
 
 // `waypoints` are planning-group configurations (PlanningJointNames order); the robot starts at the
 // World's start configuration, so the path begins there and passes through every waypoint.

@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kPeakVelocityRatio = 1.875;  // max s'(u) of the quintic
 constexpr double kPeakAccelRatio = 5.7735;    // max |s''(u)| = 10/sqrt(3)
+constexpr double kPeakJerkRatio = 60.0;       // max |s'''(u)| = |60 - 360u + 360u^2|, at u = 0 and 1
 
 double SegmentDuration(const JointVector& delta, const TimingLimits& limits) {
   double t = limits.min_segment_duration_s;
@@ -60,6 +61,16 @@ void TimedPath::Sample(double t_s, JointVector* q, JointVector* qd) const {
   const double ds = 30 * u * u * (1 - u) * (1 - u) / T;
   *q = waypoints_[k - 1] + s * delta;
   *qd = ds * delta;
+}
+
+double TimedPath::MaxJerk() const {
+  double jerk = 0;
+  for (size_t k = 1; k < waypoints_.size(); ++k) {
+    const double dt = knot_times_s_[k] - knot_times_s_[k - 1];
+    if (dt > 0)
+      jerk = std::max(jerk, kPeakJerkRatio * (waypoints_[k] - waypoints_[k - 1]).cwiseAbs().maxCoeff() / (dt * dt * dt));
+  }
+  return jerk;
 }
 
 }  // namespace switchopt

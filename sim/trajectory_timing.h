@@ -33,6 +33,10 @@ class TimedPath {
   void Sample(double t_s, JointVector* q, JointVector* qd) const;
   const std::vector<double>& knot_times_s() const { return knot_times_s_; }  // time of each waypoint
   const std::vector<JointVector>& waypoints() const { return waypoints_; }
+  // The largest |d^3q/dt^3| of any joint (rad/s^3; m/s^3 for the torso and fingers): 60 |Delta_i| / T_k^3,
+  // the quintic's third derivative at the start and end of each segment (the profile starts and stops
+  // with zero velocity and acceleration, not zero jerk).
+  double MaxJerk() const;
 
  private:
   std::vector<JointVector> waypoints_;

@@ -34,6 +34,7 @@ switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 switchopt_test(ik_test switchopt_grasp ik_test.cc)
 switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
+switchopt_test(ompl_test switchopt_planner ompl_test.cc)
 switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 
 # tools/: the command line, bench and report

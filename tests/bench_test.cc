@@ -230,7 +230,9 @@ TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
   EXPECT_EQ(results.size(), 2u * 2u * MethodNames().size());
   for (const auto& [key, j] : results) {
     EXPECT_EQ(j["error"], "") << key;
-    EXPECT_FALSE(j["history"].empty()) << key;
+    // SQP steps for the optimizers; the OMPL peers take none.
+    EXPECT_EQ(j["history"].empty(), j["method"].get<std::string>().rfind("ompl", 0) == 0) << key;
+    EXPECT_GT(j["joint_path_length"].get<double>(), 0) << key;
   }
   // Every method of one trial index starts from the same target.
   EXPECT_EQ(results.at("10/035_power_drill/single/1")["initial_target"], results.at("10/035_power_drill/switchopt/1")["initial_target"]);

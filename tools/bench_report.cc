@@ -19,7 +19,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Table I's row order; methods it does not know sort after these, by name.
 int MethodRank(const std::string& method) {
-  static const std::vector<std::string> order = {"single", "multi", "switchopt-noexplore", "switchopt-fullseed", "switchopt"};
+  static const std::vector<std::string> order = {"single", "multi", "switchopt-noexplore", "switchopt-fullseed", "switchopt",
+                                                 "ompl", "ompl-sequential"};
   const auto it = std::find(order.begin(), order.end(), method);
   return static_cast<int>(it - order.begin());
 }
@@ -33,7 +34,7 @@ MethodRow Row(const std::string& group, const std::string& method, const std::ve
   row.group = group;
   row.method = method;
   row.trials = static_cast<int>(trials.size());
-  std::vector<double> merit, best, finish;
+  std::vector<double> merit, best, finish, joint, cartesian, jerk;
   int successes = 0;
   for (const TrialSummary* t : trials) {
     if (t->no_grasp) {
@@ -44,10 +45,16 @@ MethodRow Row(const std::string& group, const std::string& method, const std::ve
     best.push_back(t->time_to_best_ms);
     finish.push_back(t->time_to_finish_ms);
     successes += t->success;
+    for (auto [value, into] : {std::pair{t->joint_path_length, &joint}, std::pair{t->cartesian_path_length_m, &cartesian},
+                               std::pair{t->max_joint_jerk, &jerk}})
+      if (!std::isnan(value)) into->push_back(value);
   }
   row.best_merit = Describe(merit);
   row.time_to_best_ms = Describe(best);
   row.time_to_finish_ms = Describe(finish);
+  row.joint_path_length = Describe(joint);
+  row.cartesian_path_length_m = Describe(cartesian);
+  row.max_joint_jerk = Describe(jerk);
   const int valid = row.trials - row.no_grasp;
   row.success_rate = valid > 0 ? static_cast<double>(successes) / valid : kNaN;
   row.success_rate_all = row.trials > 0 ? static_cast<double>(successes) / row.trials : kNaN;
@@ -83,13 +90,15 @@ std::string Percent(double v) { return std::isnan(v) ? "–" : Fixed(100 * v, 1)
 std::string MarkdownTable(const std::vector<MethodRow>& rows, const std::string& group) {
   std::string out =
       "| Method | Best merit ↓ | Time to best [ms] ↓ | Time to finish [ms] ↓ | Median finish [ms] | Success rate ↑ | "
-      "Trials | No reachable grasp |\n|---|---|---|---|---|---|---|---|\n";
+      "Trials | No reachable grasp | Joint path [rad] (median) ↓ | Frame path [m] (median) ↓ | "
+      "Max jerk [rad/s³] (median) ↓ |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodRow& r : rows) {
     if (r.group != group) continue;
     out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + MeanStd(r.best_merit, 4) + " | " +
            MeanStd(r.time_to_best_ms, 1) + " | " + MeanStd(r.time_to_finish_ms, 1) + " | " +
            Fixed(r.time_to_finish_ms.median, 1) + " | " + Percent(r.success_rate) + " | " + std::to_string(r.trials) +
-           " | " + std::to_string(r.no_grasp) + " |\n";
+           " | " + std::to_string(r.no_grasp) + " | " + Fixed(r.joint_path_length.median, 2) + " | " +
+           Fixed(r.cartesian_path_length_m.median, 3) + " | " + Fixed(r.max_joint_jerk.median, 1) + " |\n";
   }
   return out + "\n";
 }
@@ -124,6 +133,9 @@ TrialSummary SummaryFromJson(const nlohmann::json& line) {
   s.time_to_finish_ms = r.time_to_finish_ms;
   s.success = r.success && !s.no_grasp;
   s.initial_target = r.initial_target;
+  s.joint_path_length = r.joint_path_length;
+  s.cartesian_path_length_m = r.cartesian_path_length_m;
+  s.max_joint_jerk = r.max_joint_jerk;
   return s;
 }
 
@@ -189,7 +201,9 @@ std::string MethodDisplayName(const std::string& method) {
                                                            {"multi", "Multi-Goal TrajOpt"},
                                                            {"switchopt-noexplore", "SwitchOpt without Exploration"},
                                                            {"switchopt-fullseed", "SwitchOpt with Full-Seed Reconstruction"},
-                                                           {"switchopt", "SwitchOpt (ours)"}};
+                                                           {"switchopt", "SwitchOpt (ours)"},
+                                                           {"ompl", "OMPL RRTConnect, goal set"},
+                                                           {"ompl-sequential", "OMPL RRTConnect, one grasp at a time"}};
   const auto it = names.find(method);
   return it == names.end() ? method : it->second;
 }
@@ -243,12 +257,17 @@ std::string TableCsv(const std::vector<MethodRow>& rows) {
   std::string out =
       "group,method,trials,no_grasp,best_merit_mean,best_merit_std,best_merit_median,time_to_best_ms_mean,"
       "time_to_best_ms_std,time_to_best_ms_median,time_to_finish_ms_mean,time_to_finish_ms_std,"
-      "time_to_finish_ms_median,success_rate,success_rate_all\n";
+      "time_to_finish_ms_median,success_rate,success_rate_all,joint_path_length_mean,joint_path_length_std,"
+      "joint_path_length_median,cartesian_path_length_m_mean,cartesian_path_length_m_std,"
+      "cartesian_path_length_m_median,max_joint_jerk_mean,max_joint_jerk_std,max_joint_jerk_median\n";
   for (const MethodRow& r : rows) {
     out += r.group + "," + r.method + "," + std::to_string(r.trials) + "," + std::to_string(r.no_grasp);
     for (const Stat* s : {&r.best_merit, &r.time_to_best_ms, &r.time_to_finish_ms})
       out += "," + Csv(s->mean) + "," + Csv(s->std) + "," + Csv(s->median);
-    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all) + "\n";
+    out += "," + Csv(r.success_rate) + "," + Csv(r.success_rate_all);
+    for (const Stat* s : {&r.joint_path_length, &r.cartesian_path_length_m, &r.max_joint_jerk})
+      out += "," + Csv(s->mean) + "," + Csv(s->std) + "," + Csv(s->median);
+    out += "\n";
   }
   return out;
 }

@@ -25,6 +25,7 @@ struct TrialSummary {
   double best_merit = 0, time_to_best_ms = 0, time_to_finish_ms = 0;
   bool success = false;
   int initial_target = -1;
+  double joint_path_length = 0, cartesian_path_length_m = 0, max_joint_jerk = 0;  // NaN in old results
 };
 
 // From one results.jsonl line; throws std::runtime_error naming a missing or malformed field.
@@ -42,6 +43,7 @@ struct MethodRow {
   int trials = 0;      // recorded trials, no-grasp ones included
   int no_grasp = 0;
   Stat best_merit, time_to_best_ms, time_to_finish_ms;  // over trials - no_grasp trials
+  Stat joint_path_length, cartesian_path_length_m, max_joint_jerk;  // same trials, NaN values left out
   double success_rate = 0;      // successes / (trials - no_grasp); NaN when that is 0
   double success_rate_all = 0;  // successes / trials
 };

@@ -65,7 +65,7 @@ std::vector<std::string> ResolveMethods(const std::vector<std::string>& requeste
   if (requested == std::vector<std::string>{"all"}) return MethodNames();
   for (const std::string& m : requested)
     if (std::find(MethodNames().begin(), MethodNames().end(), m) == MethodNames().end())
-      throw UsageError("--methods: unknown method '" + m + "' (all, single, multi, switchopt, switchopt-noexplore, switchopt-fullseed)");
+      throw UsageError("--methods: unknown method '" + m + "' (all, " + MethodList() + ")");
   return Unique(requested);
 }
 

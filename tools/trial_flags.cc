@@ -48,6 +48,11 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   w.b_cold_initial = f.Double("b-cold-initial", w.b_cold_initial, -100.0, 0.0);
   w.refine_max_steps = static_cast<int>(f.Int("refine-max-steps", w.refine_max_steps, 0, 100000));
   w.stop_when_settled = f.Int("stop-when-settled", w.stop_when_settled ? 1 : 0, 0, 1) == 1;
+  OmplOptions& m = o->ompl;
+  m.goal_set_time_s = f.Double("ompl-time", m.goal_set_time_s, 1e-3, 3600.0);
+  m.candidate_time_s = f.Double("ompl-candidate-time", m.candidate_time_s, 1e-3, 3600.0);
+  m.total_time_s = f.Double("ompl-total-time", m.total_time_s, 1e-3, 3600.0);
+  m.simplify_time_s = f.Double("ompl-simplify-time", m.simplify_time_s, 1e-3, 3600.0);
   if (const std::string e = o->Validate(); !e.empty()) throw UsageError(e);
 }
 
@@ -57,7 +62,8 @@ std::string TrialTuningFlagsHelp() {
   const ProblemOptions& p = o.problem;
   const SqpOptions& s = o.sqp;
   const SwitchOptOptions& w = o.switchopt;
-  char buf[2048];
+  const OmplOptions& m = o.ompl;
+  char buf[2560];
   std::snprintf(buf, sizeof(buf),
                 "  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
                 "  --repair-rounds R (%d)\n"
@@ -69,7 +75,9 @@ std::string TrialTuningFlagsHelp() {
                 "       --subproblem-iterations (%d) --subproblem-line-search bisection|quadratic|cubic (%s)\n"
                 "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
                 "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
-                "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n",
+                "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n"
+                "  OMPL: --ompl-time S (%g) --ompl-candidate-time S (%g) --ompl-total-time S (%g)\n"
+                "        --ompl-simplify-time S (%g)\n",
                 o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
                 p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
                 p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
@@ -77,7 +85,8 @@ std::string TrialTuningFlagsHelp() {
                 s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, s.subproblem_iterations,
                 s.subproblem_line_search.c_str(), w.lambda_sw, w.w_slope,
                 w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,
-                w.b_cold_initial, w.refine_max_steps, w.stop_when_settled ? 1 : 0);
+                w.b_cold_initial, w.refine_max_steps, w.stop_when_settled ? 1 : 0, m.goal_set_time_s,
+                m.candidate_time_s, m.total_time_s, m.simplify_time_s);
   return buf;
 }
 
