@@ -1,5 +1,7 @@
 #include "planner/ompl_strategy.h"
 
+#include <algorithm>
+
 #include "planner/path_resample.h"
 #include "planner/transit_planner.h"
 
