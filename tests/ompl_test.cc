@@ -105,7 +105,7 @@ class OmplTrialTest : public ::testing::Test {
     o.object = "box";
     o.method = method;
     o.seed = seed;
-    o.grasps = 60;
+    o.grasps = 30;
     o.threads = 1;
     o.ompl.goal_set_time_s = o.ompl.candidate_time_s = o.ompl.total_time_s = 30;  // never the limit here
     o.ompl.simplify_time_s = 10;
@@ -118,6 +118,9 @@ World* OmplTrialTest::world_ = nullptr;
 TEST_F(OmplTrialTest, BothMethodsFindACollisionFreePathPastTheWall) {
   for (const char* method : {"ompl", "ompl-sequential"}) {
     const TrialResult r = RunTrial(*world_, Options(method, 2));
+    // The obstacle matters: the straight seed toward the initial target is not collision-free.
+    TrajectoryEvaluator evaluator(*world_, ProblemOptions{}, "box");
+    EXPECT_FALSE(CheckPath(evaluator, r.initial_trajectory).collision_free) << method;
     EXPECT_EQ(r.termination, "solved") << method;
     EXPECT_TRUE(r.collision_free) << method << ": " << r.first_collision;
     EXPECT_TRUE(r.success) << method << " merit " << r.best_merit;
@@ -128,10 +131,6 @@ TEST_F(OmplTrialTest, BothMethodsFindACollisionFreePathPastTheWall) {
     EXPECT_GT(r.cartesian_path_length_m, 0);
     EXPECT_GT(r.max_joint_jerk, 0);
   }
-  // The obstacle matters: the straight seed toward the initial target is not collision-free.
-  const TrialResult r = RunTrial(*world_, Options("ompl", 2));
-  TrajectoryEvaluator evaluator(*world_, ProblemOptions{}, "box");
-  EXPECT_FALSE(CheckPath(evaluator, r.initial_trajectory).collision_free);
 }
 
 TEST_F(OmplTrialTest, SameSeedSameTrial) {
