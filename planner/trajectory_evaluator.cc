@@ -4,9 +4,6 @@
 #include <stdexcept>
 
 namespace switchopt {
-namespace {
-
-}  // namespace
 
 TrajectoryEvaluator::TrajectoryEvaluator(const World& world, const ProblemOptions& options,
                                          const std::string& target_object)

@@ -1,6 +1,7 @@
 #include "planner/trial_result_json.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -106,6 +107,9 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"decision_points", r.decision_points},
             {"candidate_evaluations", r.candidate_evaluations},
             {"candidate_eval_ms", r.candidate_eval_ms},
+            {"joint_path_length", r.joint_path_length},
+            {"cartesian_path_length_m", r.cartesian_path_length_m},
+            {"max_joint_jerk", r.max_joint_jerk},
             {"trajectory", TrajectoryJson(r.trajectory)},
             {"initial_trajectory", TrajectoryJson(r.initial_trajectory)},
             {"error", r.error}};
@@ -170,6 +174,10 @@ TrialResult ParseTrialResult(const json& j) {
       r.arms.push_back({Field<std::string>(a, "arm"), Field<bool>(a, "success"), Field<double>(a, "best_merit"),
                         Field<double>(a, "time_to_best_ms"), Field<double>(a, "time_to_finish_ms"), Field<int>(a, "iterations"),
                         Field<std::string>(a, "termination"), Field<std::string>(a, "error")});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.joint_path_length = j.value("joint_path_length", nan);
+  r.cartesian_path_length_m = j.value("cartesian_path_length_m", nan);
+  r.max_joint_jerk = j.value("max_joint_jerk", nan);
   if (j.contains("history"))
     for (const json& h : j["history"]) {
       if (!h.is_array() || h.size() != 6 || !h[0].is_number_integer() || !h[5].is_number_integer())

@@ -38,6 +38,7 @@ switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
 add_executable(grasp_families_test grasp_families_test.cc)
 target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
 gtest_discover_tests(grasp_families_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+switchopt_test(ompl_test switchopt_planner ompl_test.cc)
 switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 
 # tools/: the command line, bench and report
