@@ -165,7 +165,10 @@ TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
   lines.back()["initial_target"] = 8;  // switchopt seed 0 started from 7
   std::vector<TrialSummary> trials;
   for (const json& j : lines) trials.push_back(SummaryFromJson(j));
-  EXPECT_EQ(InitialTargetMismatches(trials), std::vector<std::string>{"10/035_power_drill/0"});
+  EXPECT_EQ(InitialTargetMismatches(trials), std::vector<std::string>{"10/035_power_drill/0/right"});
+  // Methods whose answers came from different arms started each arm from that arm's own first candidate.
+  trials.back().arm = "left";
+  EXPECT_TRUE(InitialTargetMismatches(trials).empty());
   // 3 objects x 2 methods = 6 cells; drill/switchopt and soup can/switchopt (no-grasp trial included)
   // have 2 trials, the others fewer.
   EXPECT_EQ(ShortCells(trials, 2).size(), 4u);

@@ -212,7 +212,8 @@ std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials) {
 std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials) {
   std::map<std::string, std::set<int>> targets;
   for (const TrialSummary& t : trials)
-    if (!t.no_grasp && !t.error) targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed)].insert(t.initial_target);
+    if (!t.no_grasp && !t.error)  // per arm: each arm starts from its own first reachable candidate
+      targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed) + "/" + t.arm].insert(t.initial_target);
   std::vector<std::string> out;
   for (const auto& [key, set] : targets)
     if (set.size() > 1) out.push_back(key);
@@ -323,8 +324,8 @@ std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>
         << " code versions and " << input.data_fingerprints.size() << " data fingerprints (bench --allow-mixed-code).\n\n";
   const std::vector<std::string> mismatches = InitialTargetMismatches(input.trials);
   if (!mismatches.empty())
-    out << "**Warning:** " << mismatches.size() << " (scene, object, seed) groups whose methods started from different "
-        << "initial targets, e.g. " << mismatches.front() << ".\n\n";
+    out << "**Warning:** " << mismatches.size() << " (scene, object, seed, arm) groups whose methods started from different "
+        << "initial targets with the same arm, e.g. " << mismatches.front() << ".\n\n";
   out << "## All scenes and objects\n\n" << MarkdownTable(rows, "all");
   std::vector<std::string> scene_groups, object_groups;  // in row order, each once
   for (const MethodRow& r : rows) {

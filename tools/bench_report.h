@@ -62,8 +62,9 @@ struct MethodRow {
 // that arm gave), then each scene, then each (scene, object); within a group, methods in Table I order.
 std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials);
 
-// (scene, object, seed) groups whose methods did not all start from the same initial target (the
-// protocol requires they do); each as "scene/object/seed".
+// (scene, object, seed, arm of the answer) groups whose methods did not all start from the same initial
+// target (the protocol requires they do: each arm's initial target is its first reachable candidate of the
+// seeded order, whatever the method); each as "scene/object/seed/arm".
 std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>& trials);
 
 // Keys "scene/object/method/seed" of the grid the trials span (observed (scene, object) pairs x methods x
