@@ -34,6 +34,7 @@ switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 switchopt_test(ik_test switchopt_grasp ik_test.cc)
 switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
+switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
 # Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
 add_executable(grasp_families_test grasp_families_test.cc)
 target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
