@@ -164,7 +164,10 @@ TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
   lines.push_back(Line(10, "035_power_drill", "single", 0, 0.2, 10, 20, false));
   lines.back()["initial_target"] = 8;  // switchopt seed 0 started from 7
   std::vector<TrialSummary> trials;
-  for (const json& j : lines) trials.push_back(SummaryFromJson(j));
+  for (json& j : lines) {
+    j["arm"] = "right";  // the check compares methods whose answers came from the same arm
+    trials.push_back(SummaryFromJson(j));
+  }
   EXPECT_EQ(InitialTargetMismatches(trials), std::vector<std::string>{"10/035_power_drill/0/right"});
   // Methods whose answers came from different arms started each arm from that arm's own first candidate.
   trials.back().arm = "left";
