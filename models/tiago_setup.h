@@ -13,6 +13,7 @@ namespace switchopt {
 
 constexpr int kDof = 10;          // size of a planning group (either arm)
 constexpr int kArmDof = 8;        // torso + 7 arm joints: what IK solves for
+constexpr int kTorsoIndex = 0;    // torso_lift_joint in the planning vector (vertical, m)
 constexpr int kFingerIndex0 = 8;  // first finger joint in the planning vector
 using JointVector = Eigen::Matrix<double, kDof, 1>;
 

@@ -118,6 +118,10 @@ class GraspFilter {
         table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
     for (const Solid& s : solids_)
       if (s.body == target_body_) parts_.push_back(&s);
+    MjDataPtr d = world.NewData();
+    mj_kinematics(world.model(), d.get());
+    centre_of_mass_ = Eigen::Vector3d(d->xipos + 3 * target_body_);
+    weight_n_ = world.model()->body_mass[target_body_] * -world.model()->opt.gravity[2];
   }
   const std::vector<const Solid*>& parts() const { return parts_; }
   const GripperModel& gripper() const { return gripper_; }
@@ -148,21 +152,25 @@ class GraspFilter {
     if (!NothingBetweenPads(out->T_world_grasp, out->opening_m)) return Reject(Rule::kBetweenPads);
     if (!GripperClear(out->T_world_grasp, capsules)) return Reject(Rule::kGraspCollision);
     if (!GripperClear(StandoffPose(out->T_world_grasp, o_.standoff_m), closed_)) return Reject(Rule::kStandoffCollision);
+    if (!Holdable(out->T_world_grasp, width)) return Reject(Rule::kNotHoldable);
     return true;
   }
 
-  // Why candidates were rejected, for the message when none is accepted.
-  enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kCount };
+  // Why candidates were rejected, for the message when none is accepted. The rules are checked in the
+  // order of Rule, so the last rule that rejected anything is where the candidates that came furthest
+  // failed: that is the reason to name (the early, geometric rules reject most samples of any object).
+  enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kNotHoldable, kCount };
   std::string RejectionSummary() const {
     static const char* names[] = {"closing width exceeds the opening",
                                   "no depth keeps the pads on it and the gripper above the table",
                                   "not a stable parallel-jaw contact", "another body between the pads",
-                                  "open gripper collides at the grasp", "closed gripper collides at the standoff"};
-    int best = 0;
+                                  "open gripper collides at the grasp", "closed gripper collides at the standoff",
+                                  "the pads' friction cannot carry the object's weight or its twist about the closing axis"};
+    int furthest = 0;
     for (int r = 1; r < static_cast<int>(Rule::kCount); ++r)
-      if (rejected_[r] > rejected_[best]) best = r;
-    return std::string(names[best]) + " (" + std::to_string(rejected_[best]) + " of " + std::to_string(Total()) +
-           " candidates)";
+      if (rejected_[r] > 0) furthest = r;
+    return std::string(names[furthest]) + " (" + std::to_string(rejected_[furthest]) + " of " + std::to_string(Total()) +
+           " candidates got that far)";
   }
   int Total() const {
     int n = 0;
@@ -244,6 +252,62 @@ class GraspFilter {
     return true;
   }
 
+  // Whether friction at the pads can carry the object once lifted (Coulomb, squeeze_force_n per pad, pressure
+  // spread evenly over each pad's contact patch): the weight needs 2 mu F >= m g, and gravity's torque about
+  // the closing axis through the patches (a bottle held near its cap swings down about that axis) needs
+  // sum over pads of mu F r_f >= |((c - p) x m g) . y|, r_f the mean distance of the pad's patch points from
+  // their centroid (a uniformly pressed patch resists twisting with mu F times that mean lever), never below
+  // pad_min_patch_radius_m (a rubber pad flattens into a patch of a few mm even on a curved surface).
+  // Torques about the other two axes are carried by the normal forces across the pad and are not limiting.
+  // The patch: grasp-frame lines along y over the pad rectangle, spaced patch_spacing_m, whose chord
+  // through the object ends within antipodal_tolerance_m of a contact plane (y = +-width / 2).
+  bool Holdable(const Pose& T, double width) const {
+    const double mu_f = o_.pad_friction * o_.squeeze_force_n;
+    if (2 * mu_f < weight_n_) return false;
+    double lever_sum = 0.0;
+    Eigen::Vector3d centroid_sum = Eigen::Vector3d::Zero();
+    int patches = 0;
+    for (int side = 0; side < 2; ++side) {
+      std::vector<Eigen::Vector2d> patch = PatchPoints(T, width, side);
+      if (patch.empty()) continue;
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (const auto& q : patch) c += q / patch.size();
+      double mean = 0.0;
+      for (const auto& q : patch) mean += (q - c).norm() / patch.size();
+      lever_sum += std::max(mean, o_.pad_min_patch_radius_m);
+      centroid_sum += Apply(T, Eigen::Vector3d(c.x(), 0.0, c.y()));
+      ++patches;
+    }
+    if (patches == 0) return false;
+    const Eigen::Vector3d p = centroid_sum / patches, y = T.rotation * Eigen::Vector3d::UnitY();
+    const double gravity_torque = std::abs((centre_of_mass_ - p).cross(Eigen::Vector3d(0, 0, -weight_n_)).dot(y));
+    return gravity_torque <= mu_f * lever_sum;
+  }
+
+  // (x, z) grasp-frame points of the pad rectangle where the object touches pad `side` (0: -y, 1: +y).
+  std::vector<Eigen::Vector2d> PatchPoints(const Pose& T, double width, int side) const {
+    std::vector<Eigen::Vector2d> out;
+    const Eigen::Vector3d y = T.rotation * Eigen::Vector3d::UnitY();
+    const int nx = std::max(1, static_cast<int>(std::ceil((gripper_.pad_x_max() - gripper_.pad_x_min()) / o_.patch_spacing_m)));
+    const int nz = std::max(1, static_cast<int>(std::ceil((gripper_.pad_z_max() - gripper_.pad_z_min()) / o_.patch_spacing_m)));
+    for (int i = 0; i < nx; ++i)
+      for (int k = 0; k < nz; ++k) {
+        const double x = gripper_.pad_x_min() + (i + 0.5) * (gripper_.pad_x_max() - gripper_.pad_x_min()) / nx;
+        const double z = gripper_.pad_z_min() + (k + 0.5) * (gripper_.pad_z_max() - gripper_.pad_z_min()) / nz;
+        const Eigen::Vector3d o = Apply(T, Eigen::Vector3d(x, 0.0, z));
+        for (const Solid* part : parts_) {
+          double t0, t1;
+          if (!part->LineInterval(o, y, &t0, &t1)) continue;
+          const double reach = side == 0 ? -t0 : t1;  // how far toward that pad the object extends
+          if (reach >= 0.5 * width - o_.antipodal_tolerance_m) {
+            out.emplace_back(x, z);
+            break;
+          }
+        }
+      }
+    return out;
+  }
+
   // Opening for a closing width: width + 2 x clearance_m, or for a tight fit whatever the gripper has left,
   // as long as min_clearance_m per side remains (the tuna can: 0.0856 in 0.09).
   double Opening(double width) const {
@@ -294,6 +358,8 @@ class GraspFilter {
   std::vector<Solid> solids_;
   std::vector<const Solid*> parts_;
   int target_body_;
+  Eigen::Vector3d centre_of_mass_ = Eigen::Vector3d::Zero();  // world frame, resting pose
+  double weight_n_ = 0.0;
   GraspGeneratorOptions o_;
   double table_height_, min_height_;
 };
@@ -364,6 +430,10 @@ std::string GraspGeneratorOptions::Validate() const {
   if (contact_depth_tolerance_m < 0) return "contact_depth_tolerance_m must be >= 0";
   if (target_margin_m < 0 || obstacle_margin_m < 0 || antipodal_tolerance_m < 0) return "margins must be >= 0";
   if (rotation_weight_m_per_rad < 0) return "rotation_weight_m_per_rad must be >= 0";
+  if (!(pad_friction > 0 && pad_friction <= 5)) return "pad_friction must be in (0, 5]";
+  if (!(squeeze_force_n > 0 && squeeze_force_n <= 100)) return "squeeze_force_n must be in (0, 100] N";
+  if (!(pad_min_patch_radius_m >= 0 && pad_min_patch_radius_m <= 0.05)) return "pad_min_patch_radius_m must be in [0, 0.05]";
+  if (!(patch_spacing_m >= 1e-3 && patch_spacing_m <= 0.02)) return "patch_spacing_m must be in [0.001, 0.02]";
   if (ray_spacing_m < 1e-4 || ray_spacing_m > 0.02) return "ray_spacing_m must be in [1e-4, 0.02]";
   return "";
 }
@@ -387,7 +457,7 @@ GraspSet GenerateGrasps(const World& world, const std::string& object, const Gra
     std::snprintf(opening, sizeof opening, "%.3f", o.max_opening_m);
     *why_none = families.empty() ? "every closing width of its parts exceeds the " + std::string(opening) +
                                        " m opening (less 2 x the minimum clearance)"
-                                 : "no holdable grasp: every candidate failed, most often because: " +
+                                 : "no holdable grasp: the candidates that came furthest failed because: " +
                                        eval.RejectionSummary();
   }
   GraspSet set;

@@ -22,7 +22,10 @@
 //     target_margin_m from the object and obstacle_margin_m from the table and other objects, and no
 //     other body lies between the pads;
 //   * the closed gripper at the standoff pose (standoff_m back along the approach) keeps the same margins;
-//   * the grasp frame origin is at least min_height_above_table_m above the table surface.
+//   * the grasp frame origin is at least min_height_above_table_m above the table surface;
+//   * the pads' friction can hold the object up: 2 mu F >= m g, and gravity's torque about the closing axis
+//     through the contact patches is within what friction over the patches resists (Holdable in the .cc);
+//     grasps far from the centre of mass of a heavy object (a lying bleach bottle by its cap) are dropped.
 // Reachability is not considered (that is IK's job). The pool of accepted candidates is thinned to `count`
 // by farthest-point sampling (from the first accepted) on grasp position plus rotation_weight x rotation
 // angle; indices 0..n-1 follow that order, so any prefix is itself spread out.
@@ -61,6 +64,12 @@ struct GraspGeneratorOptions {
   double standoff_m = 0.10;             // stored in the set; the closed gripper must be clear there
   double rotation_weight_m_per_rad = 0.05;  // farthest-point metric: metres per radian of rotation
   double ray_spacing_m = 0.0025;        // closing-line spacing over the pad area for curved parts
+  // Holding (the lift): friction must carry the weight and gravity's twist about the closing axis.
+  double pad_friction = 1.0;            // Coulomb coefficient assumed at the pads (rubber on plastic; the
+                                        // physics model uses 1.5, so this leaves a margin)
+  double squeeze_force_n = 10.0;        // per pad: ExecutionOptions::close_force_n's default
+  double pad_min_patch_radius_m = 0.004; // mean twist lever of a pad's patch at least this (the pad flattens)
+  double patch_spacing_m = 0.005;       // grid spacing of the contact-patch estimate over the pad
 
   std::string Validate() const;  // "" if valid, else a one-line reason
 };

@@ -25,6 +25,12 @@ std::string PoseAttrs(const Pose& p) {
   return s.str();
 }
 
+// Finger pads: rubber friction with torsional friction (condim 4), and contacts stiffer than MuJoCo's
+// default time constant (0.02 s, relative to the contact's effective mass): with the default, a 10 N
+// squeeze sinks ~7 mm into a 16 g marker and squirts it out. 0.006 s is 3 physics steps (stable at the
+// 2 ms timestep); solmix makes the pad's value win the pair's mix.
+constexpr const char* kFingerPadContact = " friction=\"1.5 0.02 0.001\" condim=\"4\" solref=\"0.006 1\" solmix=\"1000\"";
+
 std::string GeomRgba(const std::string& link_name) {
   if (link_name.find("finger") != std::string::npos) return "0.15 0.15 0.15 1";
   if (link_name.find("gripper") != std::string::npos) return "0.25 0.25 0.28 1";
@@ -35,7 +41,7 @@ std::string GeomRgba(const std::string& link_name) {
 void EmitGeom(std::ostringstream& out, const CollisionShape& s, const std::string& link_name) {
   out << "<geom name=\"" << s.name << "\" " << PoseAttrs(s.T_link_shape) << " contype=\"1\" conaffinity=\"2\" mass=\"0\" rgba=\""
       << GeomRgba(link_name) << "\"";
-  if (link_name.find("finger") != std::string::npos) out << " friction=\"1.5 0.02 0.001\" condim=\"4\"";
+  if (link_name.find("finger") != std::string::npos) out << kFingerPadContact;
   switch (s.type) {
     case ShapeType::kBox: out << " type=\"box\" size=\"" << Vec(s.box_size_m / 2) << "\""; break;
     case ShapeType::kCylinder: out << " type=\"cylinder\" size=\"" << s.radius_m << " " << s.length_m / 2 << "\""; break;

@@ -211,6 +211,26 @@ TEST(GraspGeneratorTest, TooWideObjectHasNoGrasps) {
   EXPECT_TRUE(GenerateGrasps(*world, "cube", {}).grasps.empty());
 }
 
+// A 1 kg block too wide to grasp, with a light 3 cm wide handle sticking out of it: the handle fits the
+// gripper, but its grasps are 8-14 cm from the centre of mass, a twist of ~1 N m about the closing axis
+// that 10 N per pad cannot resist. Stronger, stickier pads make the same handle holdable.
+TEST(GraspGeneratorTest, GraspsFarFromAHeavyObjectsCentreOfMassAreDropped) {
+  auto world = SyntheticWorld("heavy", "<body name='pan' pos='0.55 -0.15 0.78'><freejoint/>"
+                                       "<geom name='pan/block' type='box' size='0.06 0.06 0.03' mass='1.0'/>"
+                                       "<geom name='pan/handle' type='box' size='0.05 0.015 0.01' pos='0.11 0 0' mass='0.02'/></body>");
+  GraspGeneratorOptions o;
+  o.count = 50;
+  std::string why;
+  EXPECT_TRUE(GenerateGrasps(*world, "pan", o, &why).grasps.empty());
+  EXPECT_NE(why.find("friction cannot carry"), std::string::npos) << why;
+  o.pad_friction = 5.0;
+  o.squeeze_force_n = 100.0;
+  const GraspSet strong = GenerateGrasps(*world, "pan", o);
+  ASSERT_FALSE(strong.grasps.empty());
+  for (int i = 0; i < static_cast<int>(strong.grasps.size()); ++i)
+    EXPECT_GT(strong.WorldGrasp(i).position.x(), 0.55 + 0.06) << "only the handle fits the opening";
+}
+
 TEST(GraspGeneratorTest, NeighbourIsNeverHit) {
   // A second box 1 cm beside the target: grasps from that side must go.
   auto world = SyntheticWorld("neighbour", std::string(kBoxScene) +
@@ -262,7 +282,14 @@ TEST(GraspGeneratorTest, ShippedScenesAllObjectsAllGrasps) {
     for (const std::string& object : world->object_names()) {
       const GraspSet set = GenerateGrasps(*world, object, o);
       std::printf("scene %3d %-24s %3zu grasps\n", id, object.c_str(), set.grasps.size());
-      if (graspable.count(object)) {
+      // Lying on its wide side, the bleach bottle (1.13 kg) and the mustard bottle fit the 0.09 m opening
+      // only across the neck or cap, far from their centre of mass: no pad friction carries that twist.
+      const bool too_heavy_at_the_neck = (id == 25 && object == "021_bleach_cleanser") || (id == 33 && object == "006_mustard_bottle");
+      if (too_heavy_at_the_neck) {
+        std::string why;
+        EXPECT_TRUE(GenerateGrasps(*world, object, o, &why).grasps.empty()) << object << " in scene " << id;
+        EXPECT_NE(why.find("friction"), std::string::npos) << why;
+      } else if (graspable.count(object)) {
         EXPECT_FALSE(set.grasps.empty()) << object << " in scene " << id;
       }
       EXPECT_LE(set.grasps.size(), static_cast<size_t>(o.count));

@@ -1,6 +1,7 @@
 // RobotDescription: the project's URDF parses with the published joint numbers; bad URDFs are rejected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "models/robot_description.h"
@@ -35,6 +36,31 @@ TEST(RobotDescription, MovingLinksUseOnlyCapsulesAndSpheres) {
     for (const CollisionShape& s : link.shapes)
       EXPECT_TRUE(s.type == ShapeType::kCapsule || s.type == ShapeType::kSphere) << s.name;
   }
+}
+
+// A PAL finger is a 0.01 x 0.05 x 0.11 box; as capsules (MuJoCo 2.2.2's box distances are wrong) it must
+// stay solid across its 5 cm width: rods whose surfaces touch, from one pad edge to the other. With gaps,
+// an object centred on the pad is never squeezed and an obstacle can slip between the rods.
+TEST(RobotDescription, FingerPadsAreSolidAcrossTheirWidth) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
+  int fingers = 0;
+  for (const Link& link : robot.links) {
+    if (link.name.find("finger_link") == std::string::npos) continue;
+    ++fingers;
+    std::vector<double> across;  // rod centres along the pad width (the finger link's y)
+    for (const CollisionShape& s : link.shapes) {
+      ASSERT_EQ(s.type, ShapeType::kCapsule) << s.name;
+      EXPECT_NEAR(s.radius_m, 0.005, 1e-12) << s.name;
+      across.push_back(s.T_link_shape.position.y());
+    }
+    std::sort(across.begin(), across.end());
+    ASSERT_GE(across.size(), 2u) << link.name;
+    EXPECT_NEAR(across.front() - 0.005, -0.025, 1e-9) << link.name;
+    EXPECT_NEAR(across.back() + 0.005, 0.025, 1e-9) << link.name;
+    for (size_t i = 1; i < across.size(); ++i)
+      EXPECT_LE(across[i] - across[i - 1], 2 * 0.005 + 1e-9) << link.name << ": a gap between rods";
+  }
+  EXPECT_EQ(fingers, 4);
 }
 
 TEST(RobotDescription, TreeOrderParentsFirst) {

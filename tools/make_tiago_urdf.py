@@ -158,11 +158,13 @@ def wrist_and_gripper(side):
         fl = f"gripper_{s}_{finger}_finger_link"
         out.append(joint(f"gripper_{s}_{finger}_finger_joint", "prismatic", g, fl, (0, 0, 0), (0, 0, 0),
                          (sign, 0, 0), (0.0, 0.045, 0.05, 16)))
-        # Each 0.01 x 0.05 x 0.11 finger box as two capsules (r 5 mm) along its length at the pad edges:
-        # the inner surface stays at x = +-q, the pad width +-0.025.
+        # Each 0.01 x 0.05 x 0.11 finger box as five touching capsules (r 5 mm, centres 1 cm apart) along
+        # its length: the inner surface stays at x = +-q and the pad is solid over its width +-0.025, so an
+        # object centred on the pad is squeezed and an obstacle cannot slip between rods (MuJoCo 2.2.2's
+        # box-box distance is wrong, so no box). a and b are the pad's edges.
         x = 0.005 * sign
         pads = "".join(capsule(f"{fl[:-5]}_{tag}", 0.005, (x, y, -0.215), (x, y, -0.115))
-                       for tag, y in (("a", 0.02), ("b", -0.02)))
+                       for tag, y in (("a", 0.02), ("c", 0.01), ("d", 0.0), ("e", -0.01), ("b", -0.02)))
         out.append(link(fl, pads, 0.10, 0.03))
     out.append(joint(f"gripper_{s}_grasping_frame_joint", "fixed", g, f"gripper_{s}_grasping_frame",
                      (0, 0, -0.12), (-1.5708, 1.5708, 0)))
