@@ -47,11 +47,14 @@ class CandidateEvaluator {
   CandidateScore Best(const Trajectory& x, const std::vector<CandidateInput>& inputs, const CandidateScoring& s,
                       double cutoff);
   int exact_evaluations() const { return exact_evaluations_; }
+  // The bound Best orders and prunes by: eq. 12 with m_tail replaced by its velocity term alone (every
+  // other term of eq. 1 and the violation norm are >= 0), so never above the candidate's exact M_hat.
+  // `rebuilt` is RebuildTail of x toward `in`.
+  double LowerBound(const Trajectory& x, const Trajectory& rebuilt, const CandidateInput& in,
+                    const CandidateScoring& s) const;
 
  private:
   double TailDeviation(const Trajectory& a, const Trajectory& b, int first_free) const;
-  double LowerBound(const Trajectory& x, const Trajectory& rebuilt, const CandidateInput& in,
-                    const CandidateScoring& s) const;
 
   ProblemOptions problem_;
   std::vector<std::unique_ptr<TrajectoryEvaluator>> evaluators_;  // one per thread

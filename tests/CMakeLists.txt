@@ -33,7 +33,10 @@ switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 # planner/: grasps and IK, the optimizer, SwitchOpt and trials
 switchopt_test(ik_test switchopt_grasp ik_test.cc)
 switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
+switchopt_test(linearized_residuals_test switchopt_optimizer linearized_residuals_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
+switchopt_test(switchopt_loop_test switchopt_planner switchopt_loop_test.cc)
+switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.cc)
 switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
 # Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
 add_executable(grasp_families_test grasp_families_test.cc)

@@ -1,7 +1,6 @@
 // Grasp IK and the per-trial IK cache.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <tuple>
 #include <random>
@@ -84,22 +83,25 @@ TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
   EXPECT_GE(reachable, 97) << "of " << n;
 }
 
+// "Fast" by effort, not by the clock: a target beyond the reach bound costs no iteration at all, and one
+// within it but unreachable costs each seed only until its error stalls, far below max_iterations.
 TEST_F(IkTest, UnreachableTargetsFailFast) {
   IkSolver solver(*world_, CollisionMargins{}, "box", {});
   Pose far = grasps_->WorldGrasp(0);
   far.position += Eigen::Vector3d(2.0, 0, 0);
-  auto t0 = std::chrono::steady_clock::now();
-  IkSolution s = solver.SolveGrasp(far, StandoffPose(far), 0.05, 1);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.05);
   EXPECT_TRUE(solver.OutOfReach(far.position));
+  IkSolution s = solver.SolveGrasp(far, StandoffPose(far), 0.05, 1);
   EXPECT_FALSE(s.reachable);
-  EXPECT_FALSE(s.failure.empty());
+  EXPECT_EQ(s.failure, "out of reach of the arm");  // the reach test answered before any seed ran
   // Within the reach bound but behind the robot's back, pointing at it: only the seeds' effort bounds it.
   const Pose behind = MakePose(Eigen::Vector3d(-0.45, -0.1, 0.5), Eigen::Quaterniond::Identity());
-  t0 = std::chrono::steady_clock::now();
+  ASSERT_FALSE(solver.OutOfReach(behind.position));
   s = solver.SolveGrasp(behind, StandoffPose(behind), 0.05, 2);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.05);
   EXPECT_FALSE(s.reachable);
+  EXPECT_EQ(s.failure, "no grasp IK solution within tolerances from " + std::to_string(solver.options().seeds) + " seeds");
+  const IkSolver::PoseResult from_start = solver.SolvePose(behind, world_->start_configuration());
+  EXPECT_FALSE(from_start.converged);
+  EXPECT_LE(from_start.iterations, 2 * solver.options().stall_window) << "the stall rule should give up early";
 }
 
 TEST_F(IkTest, GraspSolutionsMatchPosesFingersAndAreCollisionFree) {
