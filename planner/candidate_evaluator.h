@@ -34,7 +34,7 @@ struct CandidateScoring {
   double cold_factor = 1.0;    // exp(b_cold * H)
   double switch_cost = 0.0;    // lambda_sw * s_t / N
   double rho_tail = 0.0, rho_ik = 0.0;
-  JointVector q_ik_current;    // grasp IK of the current target
+  JointVector q_ik_current = JointVector::Zero();  // grasp IK of the current target
 };
 
 class CandidateEvaluator {

@@ -1,7 +1,9 @@
 #include "planner/sqp_solver.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "planner/linearized_residuals.h"
@@ -32,6 +34,19 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   opts.parameter_tolerance = 1e-10;
   LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
   return opts;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Three significant digits, for the termination messages.
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
 }
 
 }  // namespace
@@ -114,8 +129,16 @@ void SqpSolver::Reset(const Trajectory& x) {
   penalty_increases_ = 0;
   steps_ = 0;
   converged_ = false;
-  terms_ = evaluator_.Evaluate(x_, target_);
+  convergence_message_.clear();
+  terms_ = TimedEvaluate(x_);
   UpdateBest();
+}
+
+MeritTerms SqpSolver::TimedEvaluate(const Trajectory& x) {
+  const Clock::time_point t0 = Clock::now();
+  MeritTerms t = evaluator_.Evaluate(x, target_);
+  statistics_.evaluate_ms += MsSince(t0);
+  return t;
 }
 
 void SqpSolver::SetTarget(const GraspTarget& target) {
@@ -220,48 +243,75 @@ double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
     }
   }
   ceres::Solver::Summary summary;
+  subproblem_failure_.clear();
+  ++statistics_.subproblem_solves;
+  const Clock::time_point t0 = Clock::now();
   ceres::Solve(ceres_options_, &sub->problem, &summary);
+  statistics_.subproblem_ms += MsSince(t0);
   *x_new = sub->x;
   // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
   // squared linearized hinges).
-  if (summary.termination_type == ceres::FAILURE) return 0.0;
+  if (summary.termination_type == ceres::FAILURE) {
+    ++statistics_.subproblem_failures;
+    subproblem_failure_ = summary.message.empty() ? "no message" : summary.message;
+    return 0.0;
+  }
   return summary.initial_cost - summary.final_cost;
 }
 
-void SqpSolver::OnConvexificationConverged() {
-  if (terms_.max_violation_m > options_.constraint_tolerance_m && penalty_increases_ < options_.max_penalty_increases) {
+void SqpSolver::OnConvexificationConverged(const std::string& why) {
+  const bool violated = terms_.max_violation_m > options_.constraint_tolerance_m;
+  if (violated && penalty_increases_ < options_.max_penalty_increases) {
     penalty_ *= options_.penalty_increase_ratio;
     ++penalty_increases_;
+    ++statistics_.penalty_increases;
     trust_box_ = options_.initial_trust_box;
     return;
   }
   converged_ = true;
+  convergence_message_ =
+      why + "; " +
+      (violated ? "constraints still violated by up to " + Num(terms_.max_violation_m) + " m after " +
+                      std::to_string(penalty_increases_) + " penalty increases"
+                : "constraints met (max violation " + Num(terms_.max_violation_m) + " m <= " +
+                      Num(options_.constraint_tolerance_m) + " m)");
 }
 
 StepResult SqpSolver::Step() {
   if (converged_) return Result(false, 0);
   ++steps_;
+  ++statistics_.steps;
+  const Clock::time_point t0 = Clock::now();
   std::unique_ptr<Subproblem> sub = Linearize();
+  statistics_.linearize_ms += MsSince(t0);
   const double phi_old = Phi(terms_);
   for (int solves = 1;; ++solves) {
     Trajectory x_new;
     const double approx_improve = SolveSubproblem(sub.get(), &x_new);
-    if (approx_improve < std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old)) {
-      OnConvexificationConverged();
+    const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
+    if (approx_improve < min_improve) {
+      // A failed Ceres solve predicts nothing: it ends the convexification like no predicted improvement,
+      // and the message says which it was.
+      OnConvexificationConverged(subproblem_failure_.empty()
+                                     ? "the subproblem predicted an improvement of " + Num(approx_improve) + " < " +
+                                           Num(min_improve)
+                                     : "the Ceres subproblem failed (" + subproblem_failure_ + ")");
       return Result(false, solves);
     }
-    const MeritTerms t = evaluator_.Evaluate(x_new, target_);
+    const MeritTerms t = TimedEvaluate(x_new);
     const double exact_improve = phi_old - Phi(t);
     if (exact_improve > 0 && exact_improve / approx_improve >= options_.improve_ratio_threshold) {
+      ++statistics_.accepted_steps;
       x_ = std::move(x_new);
       terms_ = t;
       trust_box_ = std::min(trust_box_ * options_.trust_expand_ratio, options_.max_trust_box);
       UpdateBest();
       return Result(true, solves);
     }
+    ++statistics_.rejected_steps;
     trust_box_ *= options_.trust_shrink_ratio;
     if (trust_box_ < options_.min_trust_box) {
-      OnConvexificationConverged();
+      OnConvexificationConverged("the trust box shrank below min_trust_box (" + Num(options_.min_trust_box) + ")");
       return Result(false, solves);
     }
   }
@@ -285,6 +335,7 @@ StepResult SqpSolver::Result(bool accepted, int subproblems) const {
 SolveSummary SqpSolver::SolveUntilStagnation(const std::function<void(const StepResult&)>& on_step, int max_steps) {
   if (max_steps < 0) max_steps = options_.max_steps;
   SolveSummary summary;
+  const SqpStatistics before = statistics_;
   std::vector<double> best_history;
   for (;;) {
     const StepResult r = Step();
@@ -293,18 +344,24 @@ SolveSummary SqpSolver::SolveUntilStagnation(const std::function<void(const Step
     best_history.push_back(best_.terms.merit());
     if (r.converged) {
       summary.termination = "converged";
+      summary.message = convergence_message_;
       break;
     }
     if (MeritStagnated(best_history, options_.stagnation_window, options_.stagnation_rel)) {
       summary.termination = "stagnation";
+      summary.message = "the best merit improved by less than max(1e-7, " + Num(options_.stagnation_rel) +
+                        " x best) over the last " + std::to_string(options_.stagnation_window) + " steps";
       break;
     }
     if (summary.steps >= max_steps) {
       summary.termination = "max_steps";
+      summary.message = "stopped after " + std::to_string(max_steps) + " steps";
       break;
     }
   }
   summary.best_merit = best_.terms.merit();
+  summary.statistics = statistics_.Since(before);
+  last_solve_ = summary;
   return summary;
 }
 

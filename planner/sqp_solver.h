@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/sqp_statistics.h"
 #include "planner/trajectory_evaluator.h"
 
 namespace switchopt {
@@ -74,10 +75,15 @@ struct Snapshot {
   int step = 0;
 };
 
+// One SolveUntilStagnation, in the spirit of Ceres' Solver::Summary.
 struct SolveSummary {
-  int steps = 0;
+  int steps = 0;                // Step() calls
   std::string termination;      // why it stopped: "converged", "stagnation", "max_steps"
+  // The reason in words: for "converged" SqpSolver::convergence_message() (which says whether the
+  // constraints were met or the penalty ran out, and whether a Ceres failure ended it).
+  std::string message;
   double best_merit = 0;
+  SqpStatistics statistics;     // this solve's share of the solver's counters and times
 };
 
 // The stagnation rule (SqpOptions::stagnation_window / stagnation_rel): the lowest of `merits` improved by
@@ -105,6 +111,13 @@ class SqpSolver {
   double merit() const { return terms_.merit(); }
   const Snapshot& best() const { return best_; }   // lowest eq.-7 merit since Init
   bool converged() const { return converged_; }
+  // Why the solver converged, in words ("" while it has not): what ended the last convexification (the
+  // trust box collapsed, no predicted improvement, or a failed Ceres subproblem) and the constraints then.
+  const std::string& convergence_message() const { return convergence_message_; }
+  // Counters and times since construction, over every Init and target.
+  const SqpStatistics& statistics() const { return statistics_; }
+  // The last SolveUntilStagnation's summary (steps 0 and termination "" before the first).
+  const SolveSummary& last_solve() const { return last_solve_; }
   TrajectoryEvaluator& evaluator() { return evaluator_; }
   const ProblemOptions& problem() const { return problem_; }
   const SqpOptions& options() const { return options_; }
@@ -114,8 +127,11 @@ class SqpSolver {
   void Reset(const Trajectory& x);
   double Phi(const MeritTerms& t) const { return t.cost.total() + penalty_ * t.violation_l2 * t.violation_l2; }
   std::unique_ptr<Subproblem> Linearize();
-  double SolveSubproblem(Subproblem* sub, Trajectory* x_new);  // returns the model's predicted improvement
-  void OnConvexificationConverged();
+  // Returns the model's predicted improvement (0 when Ceres failed, with subproblem_failure_ set).
+  double SolveSubproblem(Subproblem* sub, Trajectory* x_new);
+  MeritTerms TimedEvaluate(const Trajectory& x);
+  // `why`: what ended the convexification, for convergence_message().
+  void OnConvexificationConverged(const std::string& why);
   StepResult Result(bool accepted, int subproblems) const;
   void UpdateBest();
 
@@ -131,6 +147,9 @@ class SqpSolver {
   double trust_box_ = 0, penalty_ = 0;
   int penalty_increases_ = 0, steps_ = 0;
   bool converged_ = false;
+  std::string convergence_message_, subproblem_failure_;
+  SqpStatistics statistics_;
+  SolveSummary last_solve_;
 };
 
 }  // namespace switchopt

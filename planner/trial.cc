@@ -32,7 +32,9 @@ void PutInitialTargetFirst(IkCache& ik, const TrialOptions& o, std::vector<int>*
                          " (" + std::to_string(order->size()) + " candidates failed IK)");
 }
 
-// Path repair: see TrialOptions::repair_rounds. Returns the number of rounds used.
+}  // namespace
+
+// Path repair: see TrialOptions::repair_rounds and trial.h.
 int RepairPath(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver) {
   int rounds = 0;
   for (; rounds < o.repair_rounds; ++rounds) {
@@ -47,6 +49,8 @@ int RepairPath(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver) {
   }
   return rounds;
 }
+
+namespace {
 
 void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, TrialResult* r) {
   const Snapshot& best = rec.best();
@@ -126,6 +130,7 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
   r.decision_points = ctx.decision_points;
   r.candidate_evaluations = ctx.candidate_evaluations;
   r.candidate_eval_ms = ctx.candidate_eval_ms;
+  r.solve = {solver.last_solve().termination, solver.last_solve().message, solver.statistics()};
   FillOutcome(options, recorder, solver, &r);
   return r;
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "planner/grasp.h"
+#include "planner/trial_context.h"
 #include "planner/trial_options.h"
 #include "planner/trial_result.h"
 #include "sim/world.h"
@@ -24,6 +25,11 @@ TrialResult RunTrial(const World& world, const TrialOptions& options);
 // dual-arm trial measures both arms from one start).
 TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
                              std::chrono::steady_clock::time_point start);
+// Path repair (TrialOptions::repair_rounds), the same for every method that allows it: while the path of
+// rec.best() collides between the constrained samples, constrain the first and the deepest colliding
+// sample of every colliding segment (in solver.evaluator()) and optimize on from rec.best() on its target,
+// judging the best on the repaired problem. Returns the number of rounds used.
+int RepairPath(const TrialOptions& options, TrialRecorder& rec, SqpSolver& solver);
 // The grasp set a trial plans toward (options.grasps candidates, options.grasp_seed).
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/sqp_statistics.h"
 #include "planner/trajectory.h"
 
 namespace switchopt {
@@ -51,6 +52,16 @@ struct ArmSummary {
   std::string error;                // e.g. no reachable grasp for this arm
 };
 
+// The SQP's account of a trial, in the spirit of Ceres' Solver::Summary: every SQP step the trial took
+// (the strategy's, SwitchOpt's final refinement, path repair), of the arm whose answer was kept.
+struct SolveRecord {
+  // The trial's last SQP solve (SqpSolver::SolveUntilStagnation): "converged", "stagnation" or
+  // "max_steps"; "" when none ran (the OMPL peers). A strategy's own stopping rule is TrialResult::termination.
+  std::string termination;
+  std::string message;       // the reason in words (SolveSummary::message)
+  SqpStatistics statistics;  // steps, accepted/rejected steps, subproblem solves and failures, penalty increases, times
+};
+
 struct TrialResult {
   int scene = 0;
   std::string arm;                   // the arm of the answer ("right" or "left")
@@ -74,6 +85,7 @@ struct TrialResult {
   std::string termination;
   int decision_points = 0, candidate_evaluations = 0;  // SwitchOpt's candidate scoring (0 for baselines)
   double candidate_eval_ms = 0;
+  SolveRecord solve;                 // the SQP's counters and times; all zero when read from an older result
   // The answer's execution cost (planner/path_metrics.h), every method alike; NaN when read from a result
   // written before these fields existed.
   double joint_path_length = 0;        // rad (torso, fingers: m), Euclidean over the planning joints

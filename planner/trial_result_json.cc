@@ -77,6 +77,39 @@ json ArmsJson(const std::vector<ArmSummary>& arms) {
   return out;
 }
 
+json SolveJson(const SolveRecord& s) {
+  const SqpStatistics& c = s.statistics;
+  return {{"termination", s.termination},
+          {"message", s.message},
+          {"steps", c.steps},
+          {"accepted_steps", c.accepted_steps},
+          {"rejected_steps", c.rejected_steps},
+          {"subproblem_solves", c.subproblem_solves},
+          {"subproblem_failures", c.subproblem_failures},
+          {"penalty_increases", c.penalty_increases},
+          {"linearize_ms", c.linearize_ms},
+          {"subproblem_ms", c.subproblem_ms},
+          {"evaluate_ms", c.evaluate_ms}};
+}
+
+SolveRecord SolveFromJson(const json& j) {
+  if (!j.is_object()) throw InputError("result field 'solve' must be an object");
+  SolveRecord s;
+  SqpStatistics& c = s.statistics;
+  s.termination = Field<std::string>(j, "termination");
+  s.message = Field<std::string>(j, "message");
+  c.steps = Field<int>(j, "steps");
+  c.accepted_steps = Field<int>(j, "accepted_steps");
+  c.rejected_steps = Field<int>(j, "rejected_steps");
+  c.subproblem_solves = Field<int>(j, "subproblem_solves");
+  c.subproblem_failures = Field<int>(j, "subproblem_failures");
+  c.penalty_increases = Field<int>(j, "penalty_increases");
+  c.linearize_ms = Field<double>(j, "linearize_ms");
+  c.subproblem_ms = Field<double>(j, "subproblem_ms");
+  c.evaluate_ms = Field<double>(j, "evaluate_ms");
+  return s;
+}
+
 }  // namespace
 
 json ToJson(const TrialResult& r, bool with_history) {
@@ -107,6 +140,7 @@ json ToJson(const TrialResult& r, bool with_history) {
             {"decision_points", r.decision_points},
             {"candidate_evaluations", r.candidate_evaluations},
             {"candidate_eval_ms", r.candidate_eval_ms},
+            {"solve", SolveJson(r.solve)},
             {"joint_path_length", r.joint_path_length},
             {"cartesian_path_length_m", r.cartesian_path_length_m},
             {"max_joint_jerk", r.max_joint_jerk},
@@ -168,6 +202,7 @@ TrialResult ParseTrialResult(const json& j) {
   if (j.contains("first_collision")) r.first_collision = j["first_collision"].get<std::string>();
   if (j.contains("termination")) r.termination = j["termination"].get<std::string>();
   if (j.contains("error")) r.error = j["error"].get<std::string>();
+  if (j.contains("solve")) r.solve = SolveFromJson(j["solve"]);  // results before the solve summary lack it
   r.arm = j.contains("arm") ? Field<std::string>(j, "arm") : "right";  // results before the left arm existed
   if (j.contains("arms"))
     for (const json& a : Field<json>(j, "arms"))

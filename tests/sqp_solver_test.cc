@@ -1,10 +1,12 @@
-// SqpSolver: converges around an obstacle to a reachable goal, keeps limits and the start, is
-// deterministic; the convexified residuals' Jacobians match finite differences.
+// SqpSolver: converges around an obstacle to a reachable goal with the trial's path repair, keeps limits
+// and the start, counts its work in its summary, is deterministic; the pose residual's Jacobian matches
+// finite differences (the hinge residuals': linearized_residuals_test).
 #include <gtest/gtest.h>
 
 #include "planner/path_check.h"
 #include "planner/pose_residual.h"
 #include "planner/sqp_solver.h"
+#include "planner/trial.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -43,38 +45,63 @@ class SqpSolverTest : public ::testing::Test {
   Trajectory seed_;
 };
 
-// The solver as the trial uses it: solve, then path repair (constrain the samples where the straight
-// segments of the answer collide, solve on) until the path check passes.
+// The solver as the trial uses it: solve with a recorder, then the trial's own path repair (RepairPath:
+// constrain the samples where the straight segments of the answer collide, solve on) until the path check
+// passes. The SQP's summary accounts for every step.
 TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   SqpSolver solver(*world_, problem_, sqp_, "");
+  TrialRecorder recorder(std::chrono::steady_clock::now());
   solver.Init(target_, seed_);
+  recorder.ConsiderCurrent(solver);
   const double initial_violation = solver.terms().violation_l2;
   EXPECT_GT(initial_violation, 0.0) << "the seed must cross the obstacle for this test to mean anything";
   double previous_phi = INFINITY, previous_penalty = 0;
+  int accepted = 0, subproblems = 0, penalty_changes = 0;
   auto non_increasing = [&](const StepResult& r) {
+    if (r.penalty != previous_penalty && r.step > 1) ++penalty_changes;
     if (r.penalty != previous_penalty || r.step == 1) previous_phi = INFINITY;  // new penalty or new solve
     EXPECT_LE(r.penalized_merit, previous_phi + 1e-12) << "step " << r.step;
     previous_phi = r.penalized_merit;
     previous_penalty = r.penalty;
+    accepted += r.accepted;
+    subproblems += r.subproblems;
+    recorder.OnStep(r, solver);
   };
-  SolveSummary summary = solver.SolveUntilStagnation(non_increasing);
-  PathCheck check = CheckPath(solver.evaluator(), solver.best().x);
-  for (int round = 0; round < 10 && !check.collision_free; ++round) {
-    for (const auto& [segment, t] : check.collisions)
-      if (t > 0.0 && t < 1.0) solver.evaluator().AddSegmentSample(segment, t);
-    const Snapshot start = solver.best();
-    solver.Init(target_, start.x);
-    summary = solver.SolveUntilStagnation(non_increasing);
-    check = CheckPath(solver.evaluator(), solver.best().x);
-  }
-  const Snapshot& best = solver.best();
-  EXPECT_TRUE(check.collision_free) << check.first_collision << " min distance " << check.min_distance_m;
-  EXPECT_LE(best.terms.merit(), 0.03) << summary.termination << " after " << summary.steps << " steps";
+  const SolveSummary summary = solver.SolveUntilStagnation(non_increasing);
+  // The summary counts what the steps reported.
+  EXPECT_EQ(summary.statistics.steps, summary.steps);
+  EXPECT_EQ(summary.statistics.accepted_steps, accepted);
+  EXPECT_EQ(summary.statistics.subproblem_solves, subproblems);
+  EXPECT_GE(summary.statistics.subproblem_solves, summary.statistics.accepted_steps + summary.statistics.rejected_steps);
+  EXPECT_EQ(summary.statistics.penalty_increases, penalty_changes);
+  EXPECT_GT(summary.statistics.rejected_steps, 0) << "the obstacle should make some steps overshoot";
+  EXPECT_EQ(summary.statistics.subproblem_failures, 0);
+  ASSERT_EQ(summary.termination, "converged");
+  EXPECT_EQ(summary.message, solver.convergence_message());
+  // "Converged" covers penalty exhaustion with constraints still violated: the message tells them apart.
+  const bool met = solver.terms().max_violation_m <= sqp_.constraint_tolerance_m;
+  EXPECT_NE(summary.message.find(met ? "; constraints met" : "; constraints still violated"), std::string::npos)
+      << summary.message;
+
+  TrialOptions trial;
+  trial.problem = problem_;
+  trial.sqp = sqp_;
+  const int rounds = RepairPath(trial, recorder, solver);
+  const Snapshot& best = recorder.best();
+  const PathCheck check = CheckPath(solver.evaluator(), best.x);
+  EXPECT_TRUE(check.collision_free) << rounds << " rounds: " << check.first_collision << " min distance "
+                                    << check.min_distance_m;
+  EXPECT_LT(rounds, trial.repair_rounds);
+  EXPECT_LE(best.terms.merit(), 0.03) << solver.last_solve().termination << ": " << solver.last_solve().message;
+  // The solver's own counters cover the repair rounds too: one linearized step per recorded one.
+  EXPECT_EQ(solver.statistics().steps, recorder.iterations());
+  EXPECT_GE(rounds, 1) << "the answer's segments should need repair here, or RepairPath is not exercised";
   // The converged iterate keeps the 1 cm margins to the solver's constraint tolerance. The best snapshot
   // (lowest eq.-7 merit, which trades cost against ||g||) may sit a fraction of a millimetre inside a
   // margin; its path never touches the post.
-  ASSERT_EQ(summary.termination, "converged");
+  ASSERT_TRUE(solver.converged()) << solver.last_solve().termination;
   EXPECT_LE(solver.terms().max_violation_m, sqp_.constraint_tolerance_m);
+  EXPECT_NE(solver.last_solve().message.find("; constraints met"), std::string::npos) << solver.last_solve().message;
   EXPECT_LE(best.terms.max_violation_m, 0.1 * problem_.margins.environment_m);
   // q_0 is exactly the start; no waypoint leaves the joint limits.
   EXPECT_EQ(best.x.front(), StartConfiguration(RightArm()));
@@ -142,13 +169,13 @@ TEST_F(SqpSolverTest, PoseResidualJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_F(SqpSolverTest, MeritIsCostPlusViolationNorm) {
+// Eq. 7 itself is checked against FK and the collision query in candidate_scoring_test.
+TEST_F(SqpSolverTest, GoalCostVanishesAtTheGoal) {
   TrajectoryEvaluator ev(*world_, problem_, "");
   const MeritTerms t = ev.Evaluate(seed_, target_);
-  EXPECT_DOUBLE_EQ(t.merit(), t.cost.total() + t.violation_l2);
   EXPECT_GE(t.violation_l1, t.violation_l2);
-  // The goal cost of a trajectory ending exactly at the goal is zero.
-  EXPECT_NEAR(t.cost.goal, 0.0, 1e-12);
+  EXPECT_GT(t.violation_l2, 0.0);
+  EXPECT_NEAR(t.cost.goal, 0.0, 1e-12);  // the seed ends exactly at the goal's configuration
 }
 
 TEST(SqpOptions, ValidateRejectsNonsense) {

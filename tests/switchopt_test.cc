@@ -1,11 +1,14 @@
 // SwitchOpt's rules (paper §II-B) against hand-computed values, tail reconstruction, and whole trials:
-// determinism, the no-exploration ablation, the identical initial target across methods.
+// determinism, exploration and the no-exploration ablation, the final refinement's restart from the best
+// target, the identical initial target across methods, the solve summary. (Algorithm 1's decisions on a
+// scripted solver: switchopt_loop_test.)
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "planner/switchopt_rules.h"
 #include "planner/trial.h"
+#include "planner/trial_result_json.h"
 #include "planner/trajectory.h"
 #include "tests/test_scene.h"
 
@@ -98,9 +101,12 @@ class TrialTest : public ::testing::Test {
 };
 World* TrialTest::world_ = nullptr;
 
+// The seeds below are known (at Small()'s settings) to switch: each test asserts that they still do, so
+// none of them passes vacuously on a run that never left its initial target.
 TEST_F(TrialTest, SameSeedSameResult) {
   const TrialResult a = RunTrial(*world_, Small("switchopt", 3));
   const TrialResult b = RunTrial(*world_, Small("switchopt", 3));
+  ASSERT_FALSE(a.switches.empty()) << "seed 3 is known to switch";
   EXPECT_EQ(a.best_merit, b.best_merit);
   EXPECT_EQ(a.iterations, b.iterations);
   ASSERT_EQ(a.switches.size(), b.switches.size());
@@ -114,10 +120,77 @@ TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
     EXPECT_EQ(RunTrial(*world_, Small(m, 5)).initial_target, initial) << m;
 }
 
-TEST_F(TrialTest, NoExplorationAblationNeverExplores) {
-  for (uint64_t seed : {1, 2}) {
-    for (const SwitchRecord& s : RunTrial(*world_, Small("switchopt-noexplore", seed)).switches)
-      EXPECT_EQ(s.kind, "decision");
+// Seed 4's full method explores at its first decision point; seed 1's decides twice.
+TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
+  const TrialResult full = RunTrial(*world_, Small("switchopt", 4));
+  int explorations = 0;
+  for (const SwitchRecord& s : full.switches) explorations += s.kind == "exploration";
+  EXPECT_GE(explorations, 1) << "seed 4 is known to explore";
+  for (uint64_t seed : {1, 4}) {
+    const TrialResult r = RunTrial(*world_, Small("switchopt-noexplore", seed));
+    EXPECT_FALSE(r.switches.empty()) << "seed " << seed << " is known to switch by decision";
+    for (const SwitchRecord& s : r.switches) EXPECT_EQ(s.kind, "decision") << "seed " << seed;
+  }
+}
+
+// Algorithm 1 line 21: after N_it iterations the SQP continues from the best snapshot of the whole run, on
+// its target, not from where the loop ended. Seed 1 ends its loop on another target than its best.
+TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
+  const TrialOptions o = Small("switchopt-noexplore", 1);
+  const TrialResult r = RunTrial(*world_, o);
+  ASSERT_EQ(r.termination.rfind("budget", 0), 0u) << r.termination;
+  ASSERT_GT(static_cast<int>(r.history.size()), o.switchopt.n_it);
+  const IterationRecord* best = &r.history.front();
+  for (int i = 0; i < o.switchopt.n_it; ++i)
+    if (r.history[i].merit < best->merit) best = &r.history[i];
+  const int last_loop_target = r.history[o.switchopt.n_it - 1].target;
+  ASSERT_NE(last_loop_target, best->target) << "seed 1 is known to end its loop away from its best target";
+  for (size_t i = o.switchopt.n_it; i < r.history.size(); ++i)
+    EXPECT_EQ(r.history[i].target, best->target) << "iteration " << r.history[i].iteration;
+  EXPECT_EQ(r.final_target, best->target);
+}
+
+// The solve summary accounts for every SQP step of a trial and survives result.json.
+TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
+  const TrialResult single = RunTrial(*world_, Small("single", 3));
+  const SqpStatistics& c = single.solve.statistics;
+  // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
+  EXPECT_EQ(c.steps, single.iterations);
+  EXPECT_GT(c.accepted_steps, 0);
+  EXPECT_LE(c.accepted_steps, c.steps);
+  EXPECT_GE(c.subproblem_solves, c.accepted_steps + c.rejected_steps);
+  EXPECT_GE(c.subproblem_solves, c.steps);
+  // Its termination is the SQP's own (seed 3 needs no path repair, which would solve again).
+  ASSERT_EQ(single.termination.find("+repair"), std::string::npos) << single.termination;
+  EXPECT_EQ(single.solve.termination, single.termination);
+  EXPECT_FALSE(single.solve.message.empty());
+  EXPECT_GT(c.linearize_ms + c.subproblem_ms + c.evaluate_ms, 0.0);
+  // SwitchOpt keeps stepping a converged SQP until its next decision: fewer linearized steps than iterations.
+  const TrialResult sw = RunTrial(*world_, Small("switchopt", 3));
+  EXPECT_LE(sw.solve.statistics.steps, sw.iterations);
+  EXPECT_GT(sw.solve.statistics.steps, 0);
+
+  const TrialResult back = TrialResultFromJson(ToJson(sw, false));
+  EXPECT_EQ(back.solve.termination, sw.solve.termination);
+  EXPECT_EQ(back.solve.message, sw.solve.message);
+  EXPECT_EQ(back.solve.statistics.steps, sw.solve.statistics.steps);
+  EXPECT_EQ(back.solve.statistics.accepted_steps, sw.solve.statistics.accepted_steps);
+  EXPECT_EQ(back.solve.statistics.rejected_steps, sw.solve.statistics.rejected_steps);
+  EXPECT_EQ(back.solve.statistics.subproblem_solves, sw.solve.statistics.subproblem_solves);
+  EXPECT_EQ(back.solve.statistics.subproblem_failures, sw.solve.statistics.subproblem_failures);
+  EXPECT_EQ(back.solve.statistics.penalty_increases, sw.solve.statistics.penalty_increases);
+  EXPECT_EQ(back.solve.statistics.subproblem_ms, sw.solve.statistics.subproblem_ms);
+  // An older result without the summary reads with zeros; a malformed one names the field.
+  nlohmann::json j = ToJson(sw, false);
+  j.erase("solve");
+  EXPECT_EQ(TrialResultFromJson(j).solve.statistics.steps, 0);
+  j["solve"] = ToJson(sw, false)["solve"];
+  j["solve"]["rejected_steps"] = "many";
+  try {
+    TrialResultFromJson(j);
+    FAIL() << "a string step count was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("rejected_steps"), std::string::npos) << e.what();
   }
 }
 
