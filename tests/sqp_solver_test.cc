@@ -3,6 +3,8 @@
 // finite differences (the hinge residuals': linearized_residuals_test).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "planner/path_check.h"
 #include "planner/pose_residual.h"
 #include "planner/sqp_solver.h"
@@ -137,6 +139,23 @@ TEST_F(SqpSolverTest, PathCheckReportsFirstAndDeepestCollisionOfEachSegment) {
     }
   }
   EXPECT_GE(with_deeper_sample, 1) << "the seed's sweep through the post should deepen along some segment";
+}
+
+// A failed Ceres subproblem predicts nothing: the solver treats it like no predicted improvement, but counts
+// it and names it in the convergence message, so that it cannot read as a converged solve. A NaN goal
+// makes every subproblem's initial cost non-finite.
+TEST_F(SqpSolverTest, FailedSubproblemsAreCountedAndNamed) {
+  SqpSolver solver(*world_, problem_, sqp_, "");
+  GraspTarget broken = target_;
+  broken.T_world_grasp.position.x() = std::nan("");
+  solver.Init(broken, seed_);
+  const SolveSummary s = solver.SolveUntilStagnation();
+  EXPECT_EQ(s.termination, "converged");
+  EXPECT_GE(s.statistics.subproblem_failures, 1);
+  EXPECT_EQ(s.statistics.subproblem_failures, s.statistics.subproblem_solves);
+  EXPECT_EQ(s.statistics.accepted_steps + s.statistics.rejected_steps, 0);
+  EXPECT_NE(s.message.find("the Ceres subproblem failed ("), std::string::npos) << s.message;
+  EXPECT_EQ(s.message, solver.convergence_message());
 }
 
 TEST_F(SqpSolverTest, Deterministic) {
