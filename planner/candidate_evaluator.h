@@ -34,7 +34,7 @@ struct CandidateScoring {
   double cold_factor = 1.0;    // exp(b_cold * H)
   double switch_cost = 0.0;    // lambda_sw * s_t / N
   double rho_tail = 0.0, rho_ik = 0.0;
-  JointVector q_ik_current;    // grasp IK of the current target
+  JointVector q_ik_current = JointVector::Zero();  // grasp IK of the current target
 };
 
 class CandidateEvaluator {
@@ -47,11 +47,14 @@ class CandidateEvaluator {
   CandidateScore Best(const Trajectory& x, const std::vector<CandidateInput>& inputs, const CandidateScoring& s,
                       double cutoff);
   int exact_evaluations() const { return exact_evaluations_; }
+  // The bound Best orders and prunes by: eq. 12 with m_tail replaced by its velocity term alone (every
+  // other term of eq. 1 and the violation norm are >= 0), so never above the candidate's exact M_hat.
+  // `rebuilt` is RebuildTail of x toward `in`.
+  double LowerBound(const Trajectory& x, const Trajectory& rebuilt, const CandidateInput& in,
+                    const CandidateScoring& s) const;
 
  private:
   double TailDeviation(const Trajectory& a, const Trajectory& b, int first_free) const;
-  double LowerBound(const Trajectory& x, const Trajectory& rebuilt, const CandidateInput& in,
-                    const CandidateScoring& s) const;
 
   ProblemOptions problem_;
   std::vector<std::unique_ptr<TrajectoryEvaluator>> evaluators_;  // one per thread
