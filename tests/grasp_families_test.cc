@@ -1,8 +1,6 @@
 // The grasp families of the hard objects plan AND hold in physics: a planned grasp of the bowl's rim
-// (scene 10) and of the tuna can's tight fit (scene 33) is executed in MuJoCo and must lift the object
-// >= 5 cm. The fingertip pinch of the large marker lying flat (alone on a table) is checked as a plan
-// only: in MuJoCo its lift fails (measured: 1 of 18 seed x squeeze-force x overtravel combinations lifts;
-// rigid capsule fingers on a 20 mm capsule squeeze it out), which the README lists as undone.
+// (scene 10), of the tuna can's tight fit (scene 33) and a fingertip pinch of the large marker lying flat
+// (alone on a table) is executed in MuJoCo and must lift the object >= 5 cm.
 #include <gtest/gtest.h>
 
 #include "planner/arm_trial.h"
@@ -48,7 +46,7 @@ TEST(GraspFamiliesTest, TunaCanTightFitLifts) {
   EXPECT_GE(r.final_opening_m, 0.0856 + 2 * 0.002);  // the can's diameter with the minimum clearance
 }
 
-TEST(GraspFamiliesTest, MarkerFingertipPinchPlans) {
+TEST(GraspFamiliesTest, MarkerFingertipPinchLifts) {
   const std::string marker =
       "<body name=\"marker\" pos=\"0.62 -0.2 0.76\" quat=\"0.9238795 0 0 0.3826834\"><freejoint/>"
       "<geom name=\"marker/body\" type=\"capsule\" size=\"0.01 0.0505\" quat=\"0.7071068 0 0.7071068 0\" "
@@ -56,8 +54,9 @@ TEST(GraspFamiliesTest, MarkerFingertipPinchPlans) {
   World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("pinch", marker), Arm::kRight);
   world.SetQueryDistance(ProblemOptions{}.query_distance_m);
   TrialOptions o = Options(0, "marker");
+  o.method = "switchopt";  // Single-Goal's one target does not always converge on this thin object
   const TrialResult r = RunTrial(world, o);
-  ASSERT_TRUE(r.success) << r.termination << " " << r.first_collision;
+  ExpectPlannedAndLifted(world, r, "pinch");
   EXPECT_LT(r.final_opening_m, 0.03);  // across the 20 mm diameter
   // A pinch: the fingertips (the pads' ends, 0.100 ahead of the grasping frame) end a few mm above the
   // table, below the marker's axis at 10 mm.

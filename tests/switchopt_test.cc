@@ -152,7 +152,13 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
 
 // The solve summary accounts for every SQP step of a trial and survives result.json.
 TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
-  const TrialResult single = RunTrial(*world_, Small("single", 3));
+  // Its termination is the SQP's own when no path repair ran (a repair solves again): the first of a few
+  // seeds that needs none (which seeds do depends on the scene and gripper data, not on the summary).
+  TrialResult single;
+  for (int seed = 0; seed < 8; ++seed) {
+    single = RunTrial(*world_, Small("single", seed));
+    if (single.termination.find("+repair") == std::string::npos) break;
+  }
   const SqpStatistics& c = single.solve.statistics;
   // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
   EXPECT_EQ(c.steps, single.iterations);
@@ -160,8 +166,7 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
   EXPECT_LE(c.accepted_steps, c.steps);
   EXPECT_GE(c.subproblem_solves, c.accepted_steps + c.rejected_steps);
   EXPECT_GE(c.subproblem_solves, c.steps);
-  // Its termination is the SQP's own (seed 3 needs no path repair, which would solve again).
-  ASSERT_EQ(single.termination.find("+repair"), std::string::npos) << single.termination;
+  ASSERT_EQ(single.termination.find("+repair"), std::string::npos) << "every seed needed a repair: " << single.termination;
   EXPECT_EQ(single.solve.termination, single.termination);
   EXPECT_FALSE(single.solve.message.empty());
   EXPECT_GT(c.linearize_ms + c.subproblem_ms + c.evaluate_ms, 0.0);
