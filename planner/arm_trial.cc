@@ -65,10 +65,11 @@ std::vector<Arm> ArmsOf(const std::string& arm_option) {
   return {ParseArm(arm_option)};
 }
 
-TrialWorlds::TrialWorlds(int scene_id, const std::string& arm_option, double query_distance_m)
+TrialWorlds::TrialWorlds(const std::string& scene_path, const std::string& arm_option, double query_distance_m)
     : arms_(ArmsOf(arm_option)) {
+  const RobotDescription robot = LoadRobotDescription(DefaultUrdfPath());
   for (Arm arm : arms_) {
-    auto world = World::Load(scene_id, arm);
+    auto world = std::make_unique<World>(robot, scene_path, arm);
     world->SetQueryDistance(query_distance_m);  // before it is shared: not thread-safe
     (arm == Arm::kRight ? right_ : left_) = std::move(world);
   }

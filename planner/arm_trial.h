@@ -26,8 +26,9 @@ std::vector<Arm> ArmsOf(const std::string& arm_option);
 // One World per arm a trial plans with, for one scene.
 class TrialWorlds {
  public:
-  // Loads the shipped scene for each arm of `arm_option`, with the query distance set.
-  TrialWorlds(int scene_id, const std::string& arm_option, double query_distance_m);
+  // Loads the scene file (shipped or the user's: TrialScenePath) for each arm of `arm_option`, with the
+  // query distance set.
+  TrialWorlds(const std::string& scene_path, const std::string& arm_option, double query_distance_m);
   // The World of `arm`; std::invalid_argument if that arm was not loaded.
   const World& Get(Arm arm) const;
   const World& Get(const std::string& arm_name) const { return Get(ParseArm(arm_name)); }

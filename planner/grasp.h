@@ -29,6 +29,8 @@ struct GraspSet {
   Pose T_world_object;    // object body frame in the world (base_footprint) frame
   std::vector<GraspCandidate> grasps;
   double standoff_m = 0.10;
+  // The file the set was read from (name without folder, content hash); "" for a generated set.
+  std::string source_file, source_hash;
 
   Pose WorldGrasp(int i) const;     // T_world_grasp of grasps[i]
   Pose WorldStandoff(int i) const;  // T_world_standoff of grasps[i]

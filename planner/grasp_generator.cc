@@ -339,14 +339,14 @@ std::vector<int> FarthestPointSubset(const std::vector<Candidate>& pool, int cou
   return chosen;
 }
 
+}  // namespace
+
 Pose RestingObjectPose(const World& world, int body) {
   MjDataPtr d = world.NewData();
   mj_kinematics(world.model(), d.get());
   const double* q = d->xquat + 4 * body;
   return MakePose(Eigen::Vector3d(d->xpos + 3 * body), Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
 }
-
-}  // namespace
 
 std::string GraspGeneratorOptions::Validate() const {
   if (count < 1) return "count must be >= 1";

@@ -71,4 +71,7 @@ struct GraspGeneratorOptions {
 GraspSet GenerateGrasps(const World& world, const std::string& object, const GraspGeneratorOptions& options = {},
                         std::string* why_none = nullptr);
 
+// T_world_object of body `body` at the scene's resting pose (the World's start data), world frame.
+Pose RestingObjectPose(const World& world, int body);
+
 }  // namespace switchopt

@@ -71,16 +71,23 @@ class Reader {
   std::string source_;
 };
 
-GraspCandidate ReadGrasp(const Reader& r, const json& g, const std::string& path, const Pose& T_world_object) {
+// `T_world_object` is null when the file has none (hand-written files need not say where the object was).
+GraspCandidate ReadGrasp(const Reader& r, const json& g, const std::string& path, const Pose* T_world_object,
+                         int position) {
   GraspCandidate out;
-  const json& index = r.Field(g, path, "index");
-  if (!index.is_number_integer() || index.get<long long>() < 0) r.Fail(path + ".index", "must be a non-negative integer");
-  out.index = index.get<int>();
+  out.index = position;
+  if (g.is_object() && g.contains("index")) {
+    const json& index = g["index"];
+    if (!index.is_number_integer() || index.get<long long>() < 0 || index.get<long long>() > 1000000000)
+      r.Fail(path + ".index", "must be a non-negative integer");
+    out.index = index.get<int>();
+  }
   out.opening_m = r.Number(g, path, "opening_m");
   if (out.opening_m < 0 || out.opening_m > kMaxOpening) r.Fail(path + ".opening_m", "outside [0, 0.09] m");
   out.T_object_grasp = r.PoseField(g, path, "T_object_grasp");
+  if (!T_world_object || !g.contains("T_world_grasp")) return out;
   const Pose world = r.PoseField(g, path, "T_world_grasp");
-  const Pose expected = Compose(T_world_object, out.T_object_grasp);
+  const Pose expected = Compose(*T_world_object, out.T_object_grasp);
   if ((world.position - expected.position).norm() > kUnitTolerance ||
       AngleBetween(world.rotation, expected.rotation) > kUnitTolerance)
     r.Fail(path + ".T_world_grasp", "disagrees with T_world_object * T_object_grasp");
@@ -135,15 +142,16 @@ GraspSet GraspSetFromJson(const std::string& text, const std::string& source_nam
   const json& object = r.Field(doc, "", "object");
   if (!object.is_string() || object.get<std::string>().empty()) r.Fail("object", "must be a non-empty string");
   set.object = object.get<std::string>();
-  set.T_world_object = r.PoseField(doc, "", "T_world_object");
-  set.standoff_m = r.Number(doc, "", "standoff_m");
+  const bool placed = doc.contains("T_world_object");
+  if (placed) set.T_world_object = r.PoseField(doc, "", "T_world_object");
+  if (doc.contains("standoff_m")) set.standoff_m = r.Number(doc, "", "standoff_m");
   if (set.standoff_m < 0) r.Fail("standoff_m", "must be >= 0");
   const json& grasps = r.Field(doc, "", "grasps");
   if (!grasps.is_array()) r.Fail("grasps", "must be an array");
   std::set<int> seen;
   for (size_t i = 0; i < grasps.size(); ++i) {
     const std::string path = "grasps[" + std::to_string(i) + "]";
-    set.grasps.push_back(ReadGrasp(r, grasps[i], path, set.T_world_object));
+    set.grasps.push_back(ReadGrasp(r, grasps[i], path, placed ? &set.T_world_object : nullptr, static_cast<int>(i)));
     if (!seen.insert(set.grasps.back().index).second) r.Fail(path + ".index", "duplicate index");
   }
   return set;

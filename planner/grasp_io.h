@@ -13,7 +13,9 @@
 //   }
 // world = base_footprint; object = the object's body frame; grasp = gripper_<side>_grasping_frame (x approach, y closing
 // axis, z pad width). T_object_grasp is authoritative; T_world_grasp (= T_world_object · T_object_grasp)
-// is written for other tools and checked on reading.
+// is written for other tools and checked on reading. On reading, "T_world_object", every "T_world_grasp",
+// "index" (default: the grasp's position in the list), "standoff_m" (default 0.1) and "frames" may be left
+// out, so that a hand-written or imported file needs only the object and T_object_grasp + opening_m.
 #pragma once
 
 #include <string>

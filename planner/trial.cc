@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "planner/grasp_file.h"
 #include "planner/path_check.h"
 #include "planner/path_metrics.h"
 #include "planner/seeded_draws.h"
@@ -10,15 +11,27 @@
 
 namespace switchopt {
 
-std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t seed, int count) {
+std::vector<int> CandidateOrder(uint64_t scene_key, const std::string& object, uint64_t seed, int count) {
   std::vector<int> order(count);
   std::iota(order.begin(), order.end(), 0);
-  std::mt19937_64 rng(MixSeed(MixSeed(static_cast<uint64_t>(scene), HashString(object)), seed));
+  std::mt19937_64 rng(MixSeed(MixSeed(scene_key, HashString(object)), seed));
   SeededShuffle(&order, rng);
   return order;
 }
 
+uint64_t SceneKey(const TrialOptions& options, const World& world) {
+  return options.scene_file.empty() ? static_cast<uint64_t>(options.scene) : HashString(world.scene_hash());
+}
+
+std::string TrialScenePath(const TrialOptions& options) {
+  return options.scene_file.empty() ? ScenePath(options.scene) : options.scene_file;
+}
+
 namespace {
+
+std::string SceneName(const TrialOptions& o) {
+  return o.scene_file.empty() ? std::to_string(o.scene) : "'" + o.scene_file + "'";
+}
 
 // Moves the first reachable candidate of `order` to the front; throws NoReachableGrasp if there is none.
 void PutInitialTargetFirst(IkCache& ik, const TrialOptions& o, std::vector<int>* order) {
@@ -28,7 +41,7 @@ void PutInitialTargetFirst(IkCache& ik, const TrialOptions& o, std::vector<int>*
       return;
     }
   }
-  throw NoReachableGrasp("no reachable grasp candidate for " + o.object + " in scene " + std::to_string(o.scene) +
+  throw NoReachableGrasp("no reachable grasp candidate for " + o.object + " in scene " + SceneName(o) +
                          " (" + std::to_string(order->size()) + " candidates failed IK)");
 }
 
@@ -75,6 +88,8 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
   world.ObjectBody(options.object);  // unknown object: std::invalid_argument naming the scene's objects
+  if (!options.grasp_file.empty())
+    return LoadTrialGraspFile(world, options.grasp_file, options.object, options.problem.standoff_m, options.grasps);
   GraspGeneratorOptions gen;
   gen.count = options.grasps;
   gen.seed = options.grasp_seed;
@@ -84,7 +99,7 @@ GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
   std::string why_none;
   GraspSet set = GenerateGrasps(world, options.object, gen, &why_none);
   if (set.grasps.empty())
-    throw NoReachableGrasp("no grasp candidate for " + options.object + " in scene " + std::to_string(options.scene) +
+    throw NoReachableGrasp("no grasp candidate for " + options.object + " in scene " + SceneName(options) +
                            ": " + why_none);
   return set;
 }
@@ -102,13 +117,17 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
   TrialResult r;
   r.arm = ArmName(world.group().arm);
   r.scene = options.scene;
+  r.scene_file = world.scene_file_name();
+  r.scene_hash = world.scene_hash();
+  r.grasp_file = grasps.source_file;
+  r.grasp_hash = grasps.source_hash;
   r.object = options.object;
   r.method = options.method;
   r.seed = static_cast<long>(options.seed);
   r.grasps = static_cast<int>(grasps.grasps.size());
   r.grasp_seed = options.grasp_seed;
   for (size_t i = 0; i < grasps.grasps.size(); ++i) r.grasp_positions_world.push_back(grasps.WorldGrasp(i).position);
-  std::vector<int> order = CandidateOrder(options.scene, options.object, options.seed, r.grasps);
+  std::vector<int> order = CandidateOrder(SceneKey(options, world), options.object, options.seed, r.grasps);
   PutInitialTargetFirst(ik, options, &order);
 
   SqpSolver solver(world, options.problem, options.sqp, options.object);

@@ -24,11 +24,17 @@ TrialResult RunTrial(const World& world, const TrialOptions& options);
 // dual-arm trial measures both arms from one start).
 TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
                              std::chrono::steady_clock::time_point start);
-// The grasp set a trial plans toward (options.grasps candidates, options.grasp_seed).
+// The grasp set a trial plans toward: options.grasp_file's (planner/grasp_file.h), else options.grasps
+// generated candidates (options.grasp_seed).
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
 
 // The seeded order of candidate positions a trial considers; depends on (scene, object, seed) only, so
 // every method of a trial starts from the same initial target (the first reachable one).
-std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t seed, int count);
+std::vector<int> CandidateOrder(uint64_t scene_key, const std::string& object, uint64_t seed, int count);
+// The scene part of that seed: a shipped scene's id, a scene file's content hash (so a renamed copy of a
+// file gives the same trials).
+uint64_t SceneKey(const TrialOptions& options, const World& world);
+// The scene file a trial loads: options.scene_file, else the shipped scene's path.
+std::string TrialScenePath(const TrialOptions& options);
 
 }  // namespace switchopt

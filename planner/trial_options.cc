@@ -39,6 +39,9 @@ std::string TrialOptions::Validate() const {
   if (std::find(MethodNames().begin(), MethodNames().end(), method) == MethodNames().end())
     return "unknown method '" + method + "' (" + MethodList() + ")";
   if (arm != "right" && arm != "left" && arm != "both") return "unknown arm '" + arm + "' (right, left, both)";
+  if ((scene == kSceneFromFile) != !scene_file.empty())
+    return "a trial's scene is either a shipped id (scene >= 0) or a file (scene_file with scene = -1)";
+  if (scene < kSceneFromFile) return "scene ids are >= 0";
   if (grasps < 1 || grasps > 5000) return "grasps must be in [1, 5000]";
   if (repair_rounds < 0 || repair_rounds > 100) return "repair_rounds must be in [0, 100]";
   if (threads < 0 || threads > 256) return "threads must be in [0, 256]";

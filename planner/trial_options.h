@@ -18,8 +18,17 @@ namespace switchopt {
 const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed, ompl, ompl-sequential
 std::string MethodList();                       // the names above, comma-separated (error messages)
 
+// TrialOptions::scene of a trial whose scene is a file (TrialOptions::scene_file), not a shipped id.
+inline constexpr int kSceneFromFile = -1;
+
 struct TrialOptions {
-  int scene = 10;
+  int scene = 10;                // a shipped scene id (scenes/scene_<id>.xml), or kSceneFromFile
+  // The user's own MJCF scene (scenes/README.md conventions); "" = the shipped scene `scene`. When set,
+  // `scene` is kSceneFromFile and results name the scene by the file's name and content hash.
+  std::string scene_file;
+  // A grasp-set JSON file (planner/grasp_io.h) for `object`, used instead of generating candidates;
+  // "" = generate. Its poses are taken in the object frame and placed at the scene's object pose.
+  std::string grasp_file;
   std::string object = "035_power_drill";
   std::string method = "switchopt";
   // Arms to plan with: "right", "left" or "both" (each arm runs the method, concurrently when two

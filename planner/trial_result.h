@@ -52,7 +52,10 @@ struct ArmSummary {
 };
 
 struct TrialResult {
-  int scene = 0;
+  int scene = 0;                     // shipped scene id, or kSceneFromFile (-1) for a --scene-file scene
+  // The scene's file name (no folder) and the hash of its bytes (models/content_hash.h); the grasp file's
+  // name and hash, both "" when the candidates were generated. Results of other files are other results.
+  std::string scene_file, scene_hash, grasp_file, grasp_hash;
   std::string arm;                   // the arm of the answer ("right" or "left")
   std::vector<ArmSummary> arms;      // every arm the trial planned with, in the order right, left
   std::string object, method;
@@ -84,6 +87,9 @@ struct TrialResult {
   std::vector<IterationRecord> history;
   std::optional<ExecutionSummary> execution;
   std::string error;                 // non-empty when the trial could not run (e.g. no reachable grasp)
+
+  // How reports and summaries name the scene: the shipped id ("10"), or the scene file's name.
+  std::string SceneLabel() const { return scene >= 0 ? std::to_string(scene) : scene_file; }
 };
 
 }  // namespace switchopt

@@ -84,6 +84,10 @@ json ToJson(const TrialResult& r, bool with_history) {
   for (const SwitchRecord& s : r.switches)
     switches.push_back({{"iteration", s.iteration}, {"from", s.from}, {"to", s.to}, {"kind", s.kind}});
   json j = {{"scene", r.scene},
+            {"scene_file", r.scene_file},
+            {"scene_hash", r.scene_hash},
+            {"grasp_file", r.grasp_file},
+            {"grasp_hash", r.grasp_hash},
             {"object", r.object},
             {"method", r.method},
             {"seed", r.seed},
@@ -136,6 +140,12 @@ TrialResult ParseTrialResult(const json& j) {
   if (!j.is_object()) throw InputError("result must be a JSON object");
   TrialResult r;
   r.scene = Field<int>(j, "scene");
+  // Results written before scene and grasp files existed have none of the four: shipped scene, generated grasps.
+  for (auto [key, field] : {std::pair{"scene_file", &r.scene_file}, {"scene_hash", &r.scene_hash},
+                            {"grasp_file", &r.grasp_file}, {"grasp_hash", &r.grasp_hash}})
+    if (j.contains(key)) *field = Field<std::string>(j, key);
+  if (r.scene < 0 && (r.scene != -1 || r.scene_file.empty()))
+    throw InputError("result field 'scene' is -1 (a scene file) only with a 'scene_file' name, and never below");
   r.object = Field<std::string>(j, "object");
   r.method = Field<std::string>(j, "method");
   r.seed = Field<long>(j, "seed");

@@ -8,6 +8,7 @@ add_library(switchopt_render STATIC
   png_writer.cc
   scene_renderer.cc
   trial_figures.cc
+  video_writer.cc
 )
 # Headers are included as "render/xxx.h", relative to the repository root.
 target_include_directories(switchopt_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 
 #include "render/filmstrip.h"
 #include "render/png_writer.h"
+#include "render/video_writer.h"
 #include "sim/kinematics.h"
 
 namespace switchopt::render {
@@ -107,14 +108,58 @@ std::string PlanImageOptions::Validate() const {
   return renderer.Validate();
 }
 
+std::string VideoOptions::Validate() const {
+  if (const std::string e = CheckSize(width, height); !e.empty()) return e;
+  if (width % 2 || height % 2) return "video width and height must be even (H.264 yuv420p)";
+  if (max_frames < 0) return "max_frames must be >= 0";
+  if (camera.distance_m <= 0) return "camera.distance_m must be > 0";
+  return renderer.Validate();
+}
+
+namespace {
+
+void CheckFrames(const char* who, const mjModel* m, const ExecutionResult& result) {
+  if (result.frames.empty()) throw std::invalid_argument(std::string(who) + ": the execution result has no frames");
+  for (const ExecutionFrame& f : result.frames)
+    if (f.qpos.size() != static_cast<size_t>(m->nq))
+      throw std::invalid_argument(std::string(who) + ": a frame's qpos does not match the model's nq");
+}
+
+// Frames per second of the recording: the frames are evenly spaced in simulated time.
+double RecordedFps(const std::vector<ExecutionFrame>& frames) {
+  const double span = frames.back().t_s - frames.front().t_s;
+  return frames.size() > 1 && span > 0 ? (frames.size() - 1) / span : 10.0;
+}
+
+}  // namespace
+
+void WriteExecutionVideo(const World& world, const ExecutionResult& result, const std::string& path,
+                         const VideoOptions& options) {
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("WriteExecutionVideo: " + e);
+  const mjModel* m = world.model();
+  CheckFrames("WriteExecutionVideo", m, result);
+  const size_t n = result.frames.size();
+  const std::vector<size_t> picked = PickFrames(n, options.max_frames > 0 ? options.max_frames : static_cast<int>(n));
+  // Fewer frames over the same simulated time: a lower rate keeps the video in real time.
+  const double fps = RecordedFps(result.frames) * static_cast<double>(picked.size()) / static_cast<double>(n);
+  Guarded("WriteExecutionVideo", [&] {
+    SceneRenderer renderer(m, options.width, options.height, options.renderer);
+    VideoWriter video(path, options.width, options.height, fps);
+    MjDataPtr d = world.NewData();
+    for (size_t i : picked) {
+      const ExecutionFrame& f = result.frames[i];
+      Pose(m, d.get(), f.qpos);
+      video.Write(renderer.Render(d.get(), options.camera, {}, options.label ? FrameLabel(f) : ""));
+    }
+    video.Finish();
+  });
+}
+
 void WriteFilmstrip(const World& world, const ExecutionResult& result, const std::string& path,
                     const FilmstripOptions& options) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("WriteFilmstrip: " + e);
-  if (result.frames.empty()) throw std::invalid_argument("WriteFilmstrip: the execution result has no frames");
   const mjModel* m = world.model();
-  for (const ExecutionFrame& f : result.frames)
-    if (f.qpos.size() != static_cast<size_t>(m->nq))
-      throw std::invalid_argument("WriteFilmstrip: a frame's qpos does not match the model's nq");
+  CheckFrames("WriteFilmstrip", m, result);
   Guarded("WriteFilmstrip", [&] {
     SceneRenderer renderer(m, options.width, options.height, options.renderer);
     MjDataPtr d = world.NewData();

@@ -49,6 +49,16 @@ struct PlanImageOptions {
   std::string Validate() const;
 };
 
+struct VideoOptions {
+  int width = 640;                        // pixels, even, >= 16 (H.264 yuv420p)
+  int height = 480;                       // pixels, even, >= 16
+  int max_frames = 0;                     // 0 = every recorded frame; else at most this many, evenly spaced
+  CameraPose camera = DefaultTrialCamera();
+  bool label = true;                      // time and phase, as in the filmstrip
+  SceneRendererOptions renderer;
+  std::string Validate() const;
+};
+
 // Colours of Fig. 3 (RGBA in [0, 1]).
 inline constexpr Rgba kInitialPlanRgba = {1.0f, 0.35f, 0.7f, 1.0f};  // pink
 inline constexpr Rgba kFinalPlanRgba = {0.1f, 0.8f, 0.2f, 1.0f};     // green
@@ -58,6 +68,12 @@ inline constexpr Rgba kGraspRgba = {1.0f, 0.55f, 0.0f, 1.0f};        // orange
 // Throws std::invalid_argument if the result has no frames or a frame's qpos does not fit the model.
 void WriteFilmstrip(const World& world, const ExecutionResult& result, const std::string& path,
                     const FilmstripOptions& options = {});
+
+// The execution as an H.264 MP4 through ffmpeg (render/video_writer.h): every recorded frame (or
+// max_frames of them, evenly spaced), played at the rate they were recorded (ExecutionOptions::record_fps,
+// real time). Throws like WriteFilmstrip, and std::runtime_error when ffmpeg is missing or fails.
+void WriteExecutionVideo(const World& world, const ExecutionResult& result, const std::string& path,
+                         const VideoOptions& options = {});
 
 // Either plan may be empty (not drawn). grasp_positions_world: grasping-frame positions of the grasp set.
 void WritePlanImage(const World& world, const std::vector<JointVector>& initial_plan,

@@ -48,8 +48,9 @@ std::string BadNumber(const std::string& value, double bound) {
 
 class SceneChecker {
  public:
-  SceneChecker(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom, const std::string& path)
-      : m_(m), d_(d), is_robot_geom_(is_robot_geom), path_(path) {}
+  SceneChecker(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom, int robot_root,
+               const std::string& path)
+      : m_(m), d_(d), is_robot_geom_(is_robot_geom), robot_root_(robot_root), path_(path) {}
 
   void Run() const {
     for (int g = 0; g < m_->ngeom; ++g)
@@ -57,6 +58,10 @@ class SceneChecker {
     for (int b = 1; b < m_->nbody; ++b)
       if (IsObject(b)) CheckObject(b);
     CheckTable();
+    for (int b = 1; b < m_->nbody; ++b)
+      if (m_->body_parentid[b] == 0 && b != robot_root_) CheckTopLevelBody(b);
+    for (int g = 0; g < m_->ngeom; ++g)
+      if (!is_robot_geom_[g]) CheckGeomName(g);
   }
 
  private:
@@ -119,9 +124,42 @@ class SceneChecker {
     Fail(mjOBJ_BODY, table, "the table needs a box geom (its top defines the table height)");
   }
 
+  // The table is the one static body; anything else on it must be movable, or grasping it would be
+  // planned toward a body physics cannot lift.
+  void CheckTopLevelBody(int b) const {
+    if (IsObject(b) || BodyName(b) == "table") return;
+    Fail(mjOBJ_BODY, b, "a scene object needs a free joint (<freejoint/>); only the body 'table' may be static");
+  }
+
+  std::string BodyName(int b) const {
+    const char* name = mj_id2name(m_, mjOBJ_BODY, b);
+    return name ? name : "";
+  }
+
+  int TopLevelBody(int b) const {
+    while (b > 0 && m_->body_parentid[b] != 0) b = m_->body_parentid[b];
+    return b;
+  }
+
+  // "<top-level body>/<part>": collision reports (first_collision, the execution's collisions) name geoms,
+  // and the name must say whose part it is.
+  void CheckGeomName(int g) const {
+    const char* raw = mj_id2name(m_, mjOBJ_GEOM, g);
+    const std::string name = raw ? raw : "";
+    const int top = TopLevelBody(m_->geom_bodyid[g]);
+    if (top == 0) {
+      if (name == "floor") return;  // the robot model's own floor (sim/mjcf_builder)
+      Fail(mjOBJ_GEOM, g, "scene geoms belong to the table or an object body, not to <worldbody> itself");
+    }
+    const std::string body = BodyName(top);
+    if (name.size() <= body.size() + 1 || name.compare(0, body.size() + 1, body + "/") != 0)
+      Fail(mjOBJ_GEOM, g, "a geom of body '" + body + "' must be named '" + body + "/<part>'");
+  }
+
   const mjModel* m_;
   const mjData* d_;
   const std::vector<bool>& is_robot_geom_;
+  const int robot_root_;
   const std::string& path_;
 };
 
@@ -150,9 +188,9 @@ void CheckSceneText(const std::string& xml, const std::string& scene_path) {
   }
 }
 
-void CheckSceneModel(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom,
+void CheckSceneModel(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom, int robot_root,
                      const std::string& scene_path) {
-  SceneChecker(m, d, is_robot_geom, scene_path).Run();
+  SceneChecker(m, d, is_robot_geom, robot_root, scene_path).Run();
 }
 
 }  // namespace switchopt

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/content_hash.h"
 #include "models/input_error.h"
 #include "sim/mjcf_builder.h"
 #include "sim/scene_checks.h"
@@ -20,14 +21,6 @@ constexpr const char* kMainVfsName = "robot_scene.xml";
 constexpr int kQueryStack = 250000;  // mjtNums (2 MB): ample for mj_kinematics, mj_comPos, mj_collision
 constexpr int kQueryJmax = 1;         // constraint rows: queries never build constraints
 constexpr int kChainStack = 10000;    // mjtNums: mj_kinematics, mj_comPos and mj_jac of a 12-body chain
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path)) throw InputError("cannot read scene file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void AddToVfs(mjVFS* vfs, const char* name, const std::string& text) {
   if (mj_makeEmptyFileVFS(vfs, name, static_cast<int>(text.size())) != 0)
@@ -104,7 +97,8 @@ World::World(const RobotDescription& robot, const std::string& scene_path, Arm a
 }
 
 void World::Build() {
-  const std::string scene_xml = ReadFile(scene_path_);
+  const std::string scene_xml = ReadInputFile(scene_path_, "scene file");
+  scene_hash_ = ContentHash(scene_xml);
   if (scene_xml.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError("scene file '" + scene_path_ + "' is empty");
   CheckSceneText(scene_xml, scene_path_);
   const std::string& scene_path = scene_path_;
@@ -187,7 +181,7 @@ void World::ClassifyGeoms() {
   MjDataPtr data(mj_makeData(model_));
   mjData* d = data.get();
   mj_kinematics(model_, d);
-  CheckSceneModel(model_, d, is_robot_geom_, scene_path_);  // before anything computes with the scene
+  CheckSceneModel(model_, d, is_robot_geom_, root, scene_path_);  // before anything computes with the scene
   table_height_m_ = -1e9;
   for (int g = 0; g < model_->ngeom; ++g)
     if (model_->geom_bodyid[g] == table && model_->geom_type[g] == mjGEOM_BOX)
@@ -236,6 +230,8 @@ mjModel* World::NewPhysicsModel() const {
   }
   return m;
 }
+
+std::string World::scene_file_name() const { return std::filesystem::path(scene_path_).filename().string(); }
 
 int World::ObjectBody(const std::string& object_name) const {
   if (std::find(object_names_.begin(), object_names_.end(), object_name) == object_names_.end())

@@ -32,8 +32,9 @@ std::string ScenePath(int scene_id);
 
 class World {
  public:
-  // Builds robot + scene for planning with `arm`. Throws std::runtime_error (one line) for a missing or
-  // malformed scene file.
+  // Builds robot + scene for planning with `arm`. `scene_path` is any MJCF scene that follows
+  // scenes/README.md (a shipped one or the user's own). Throws InputError (one line naming the file and the
+  // element) for a missing or malformed scene file (sim/scene_checks.h).
   World(const RobotDescription& robot, const std::string& scene_path, Arm arm = Arm::kRight);
   // Convenience: the project's URDF and a shipped scene by id.
   static std::unique_ptr<World> Load(int scene_id, Arm arm = Arm::kRight);
@@ -44,6 +45,10 @@ class World {
   const mjModel* model() const { return model_; }
   const RobotDescription& robot() const { return robot_; }
   const std::string& scene_path() const { return scene_path_; }
+  // The scene file's name without its folder ("scene_10.xml", "my_table.xml") and the hash of the bytes
+  // this World compiled (models/content_hash.h): what results record about their scene.
+  std::string scene_file_name() const;
+  const std::string& scene_hash() const { return scene_hash_; }
   MjDataPtr NewData() const;  // at the start configuration, kinematics not yet computed
   const std::vector<double>& start_qpos() const { return start_qpos_; }  // nq values
 
@@ -91,6 +96,7 @@ class World {
 
   RobotDescription robot_;
   std::string scene_path_;
+  std::string scene_hash_;
   const PlanningGroup& group_;
   mjModel* model_ = nullptr;
   mjModel* chain_model_ = nullptr;

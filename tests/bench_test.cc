@@ -88,7 +88,7 @@ json Line(int scene, const std::string& object, const std::string& method, long 
   r.initial_target = 7;
   if (no_grasp) r.error = "no reachable grasp candidate";
   json j = ToJson(r, true);
-  j["key"] = BenchTrial{scene, object, method, static_cast<uint64_t>(seed)}.Key();
+  j["key"] = BenchTrial{std::to_string(scene), object, method, static_cast<uint64_t>(seed)}.Key();
   j["tuning"] = "";
   return j;
 }

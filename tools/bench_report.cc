@@ -141,6 +141,27 @@ std::string GroupTitle(const std::string& group) {
   return title;
 }
 
+// Shipped scene ids in numeric order, then scene files by name (TrialSummary::scene).
+bool SceneLess(const std::string& a, const std::string& b) {
+  const auto is_id = [](const std::string& s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (is_id(a) != is_id(b)) return is_id(a);
+  if (is_id(a) && a.size() != b.size()) return a.size() < b.size();
+  return a < b;
+}
+
+struct SceneLabelLess {
+  bool operator()(const std::string& a, const std::string& b) const { return SceneLess(a, b); }
+};
+
+struct CellLess {
+  bool operator()(const std::pair<std::string, std::string>& a, const std::pair<std::string, std::string>& b) const {
+    if (a.first != b.first) return SceneLess(a.first, b.first);
+    return a.second < b.second;
+  }
+};
+
 std::string Csv(double v) {
   if (std::isnan(v)) return "";
   char buf[64];
@@ -154,7 +175,7 @@ TrialSummary SummaryFromJson(const nlohmann::json& line) {
   const TrialResult r = TrialResultFromJson(line);
   TrialSummary s;
   s.key = line.at("key").get<std::string>();
-  s.scene = r.scene;
+  s.scene = r.SceneLabel();
   s.object = r.object;
   s.method = r.method;
   s.seed = r.seed;
@@ -198,13 +219,13 @@ std::vector<MethodRow> Aggregate(const std::vector<TrialSummary>& trials) {
   const std::vector<TrialSummary> per_arm = PerArmTrials(trials);
   for (const char* arm : {"right", "left"})
     AddGroup(std::string("arm:") + arm, per_arm, [&](const TrialSummary& t) { return t.arm == arm; }, &rows);
-  std::set<int> scenes;
-  std::set<std::pair<int, std::string>> cells;
+  std::set<std::string, SceneLabelLess> scenes;
+  std::set<std::pair<std::string, std::string>, CellLess> cells;
   for (const TrialSummary& t : trials) scenes.insert(t.scene), cells.insert({t.scene, t.object});
-  for (int scene : scenes)
-    AddGroup("scene:" + std::to_string(scene), trials, [&](const TrialSummary& t) { return t.scene == scene; }, &rows);
+  for (const std::string& scene : scenes)
+    AddGroup("scene:" + scene, trials, [&](const TrialSummary& t) { return t.scene == scene; }, &rows);
   for (const auto& [scene, object] : cells)
-    AddGroup("scene:" + std::to_string(scene) + "/object:" + object, trials,
+    AddGroup("scene:" + scene + "/object:" + object, trials,
              [&](const TrialSummary& t) { return t.scene == scene && t.object == object; }, &rows);
   return rows;
 }
@@ -213,7 +234,7 @@ std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>
   std::map<std::string, std::set<int>> targets;
   for (const TrialSummary& t : trials)
     if (!t.no_grasp && !t.error)  // per arm: each arm starts from its own first reachable candidate
-      targets[std::to_string(t.scene) + "/" + t.object + "/" + std::to_string(t.seed) + "/" + t.arm].insert(t.initial_target);
+      targets[t.scene + "/" + t.object + "/" + std::to_string(t.seed) + "/" + t.arm].insert(t.initial_target);
   std::vector<std::string> out;
   for (const auto& [key, set] : targets)
     if (set.size() > 1) out.push_back(key);
@@ -221,7 +242,7 @@ std::vector<std::string> InitialTargetMismatches(const std::vector<TrialSummary>
 }
 
 std::vector<std::string> MissingKeys(const std::vector<TrialSummary>& trials) {
-  std::set<std::pair<int, std::string>> objects;
+  std::set<std::pair<std::string, std::string>, CellLess> objects;
   std::set<std::string> methods, keys;
   std::set<long> seeds;
   for (const TrialSummary& t : trials) {
@@ -234,32 +255,32 @@ std::vector<std::string> MissingKeys(const std::vector<TrialSummary>& trials) {
   for (const auto& [scene, object] : objects)
     for (const std::string& m : methods)
       for (long seed : seeds) {
-        const std::string key = std::to_string(scene) + "/" + object + "/" + m + "/" + std::to_string(seed);
+        const std::string key = scene + "/" + object + "/" + m + "/" + std::to_string(seed);
         if (!keys.count(key)) out.push_back(key);
       }
   return out;
 }
 
 std::vector<std::string> ShortCells(const std::vector<TrialSummary>& trials, int min_trials) {
-  std::set<std::pair<int, std::string>> objects;
+  std::set<std::pair<std::string, std::string>, CellLess> objects;
   std::set<std::string> methods;
   std::map<std::string, int> count;
   for (const TrialSummary& t : trials) {
     objects.insert({t.scene, t.object});
     methods.insert(t.method);
-    ++count[std::to_string(t.scene) + "/" + t.object + "/" + t.method];
+    ++count[t.scene + "/" + t.object + "/" + t.method];
   }
   std::vector<std::string> out;
   for (const auto& [scene, object] : objects)
     for (const std::string& m : methods) {
-      const std::string cell = std::to_string(scene) + "/" + object + "/" + m;
+      const std::string cell = scene + "/" + object + "/" + m;
       if (count[cell] < min_trials) out.push_back(cell + ": " + std::to_string(count[cell]));
     }
   return out;
 }
 
 std::vector<std::string> NoGraspPairs(const std::vector<TrialSummary>& trials) {
-  std::map<std::pair<int, std::string>, std::pair<int, std::string>> pairs;  // count, first reason
+  std::map<std::pair<std::string, std::string>, std::pair<int, std::string>, CellLess> pairs;  // count, first reason
   for (const TrialSummary& t : trials) {
     if (!t.no_grasp) continue;
     auto& [n, why] = pairs[{t.scene, t.object}];
@@ -267,7 +288,7 @@ std::vector<std::string> NoGraspPairs(const std::vector<TrialSummary>& trials) {
   }
   std::vector<std::string> out;
   for (const auto& [pair, v] : pairs)
-    out.push_back(std::to_string(pair.first) + "/" + pair.second + ": " + std::to_string(v.first) + " trials: " + v.second);
+    out.push_back(pair.first + "/" + pair.second + ": " + std::to_string(v.first) + " trials: " + v.second);
   return out;
 }
 

@@ -21,7 +21,7 @@ namespace switchopt {
 
 struct TrialSummary {
   std::string key;
-  int scene = 0;
+  std::string scene;      // TrialResult::SceneLabel(): the shipped id ("10") or the scene file's name
   std::string object, method;
   long seed = 0;
   bool no_grasp = false;  // the trial could not run: no holdable grasp, or none passed IK

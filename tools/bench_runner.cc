@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -19,7 +20,9 @@ double SecondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 // The record of a trial that produced no plan: its identity and why (in "error").
 TrialResult FailedResult(const BenchTrial& t, const TrialOptions& o, const std::string& what) {
   TrialResult r;
-  r.scene = t.scene;
+  r.scene = o.scene;
+  r.scene_file = o.scene_file.empty() ? "" : t.scene;  // the label of a scene file is its name
+  r.grasp_file = o.grasp_file.empty() ? "" : std::filesystem::path(o.grasp_file).filename().string();
   r.object = t.object;
   r.method = t.method;
   r.seed = static_cast<long>(t.seed);
@@ -59,18 +62,19 @@ class Progress {
 
 }  // namespace
 
-BenchWorlds LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options) {
+BenchWorlds LoadWorlds(const std::vector<std::string>& scenes, const BenchInputs& inputs, const TrialOptions& options) {
   BenchWorlds worlds;
-  for (int scene : scenes)
+  for (const std::string& scene : scenes)
     if (!worlds.count(scene))
-      worlds[scene] = std::make_unique<TrialWorlds>(scene, options.arm, options.problem.query_distance_m);
+      worlds[scene] = std::make_unique<TrialWorlds>(inputs.ScenePath(scene), options.arm, options.problem.query_distance_m);
   return worlds;
 }
 
 nlohmann::json RunBenchTrial(const TrialWorlds& worlds, const BenchSettings& settings, const BenchTrial& trial) {
   TrialOptions o = settings.base;
-  o.scene = trial.scene;
+  settings.inputs.SelectScene(trial.scene, &o);
   o.object = trial.object;
+  o.grasp_file = settings.inputs.GraspFileFor(trial.object);
   o.method = trial.method;
   o.seed = trial.seed;
   nlohmann::json line;

@@ -11,6 +11,7 @@
 
 #include "planner/arm_trial.h"
 #include "planner/trial_options.h"
+#include "tools/bench_inputs.h"
 #include "tools/experiment_id.h"
 #include "sim/world.h"
 #include "tools/bench_trials.h"
@@ -23,14 +24,15 @@ struct BenchSettings {
   ExperimentId id;     // tuning flags as given, code and data: recorded in every line
   int jobs = 1;        // concurrent trials
   bool execute = false;  // --execute: run each answer in MuJoCo physics (the `execution` field), as `trial` does
+  BenchInputs inputs;    // scene files and grasp files besides the shipped scenes
 };
 
-// Per scene, one World per arm of the trials' arm option.
-using BenchWorlds = std::map<int, std::unique_ptr<TrialWorlds>>;
+// Per scene label (BenchTrial::scene), one World per arm of the trials' arm option.
+using BenchWorlds = std::map<std::string, std::unique_ptr<TrialWorlds>>;
 
-// Worlds for the given scenes and options.arm, each with the query distance of `options` set (World::Load
-// is ~0.15 s; one World per scene and arm is shared read-only by all of its trials).
-BenchWorlds LoadWorlds(const std::vector<int>& scenes, const TrialOptions& options);
+// Worlds for the given scene labels and options.arm, each with the query distance of `options` set
+// (loading is ~0.15 s; one World per scene and arm is shared read-only by all of its trials).
+BenchWorlds LoadWorlds(const std::vector<std::string>& scenes, const BenchInputs& inputs, const TrialOptions& options);
 
 // "failure" of a results line that holds no plan: the object had no reachable grasp (a property of its
 // grasp set), or the trial threw anything else. Both are recorded and count as failed trials.

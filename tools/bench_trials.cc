@@ -7,7 +7,7 @@
 namespace switchopt {
 
 std::string BenchTrial::Key() const {
-  return std::to_string(scene) + "/" + object + "/" + method + "/" + std::to_string(seed);
+  return scene + "/" + object + "/" + method + "/" + std::to_string(seed);
 }
 
 BenchTrial ParseTrialKey(const std::string& text) {
@@ -20,10 +20,9 @@ BenchTrial ParseTrialKey(const std::string& text) {
   if (parts.size() != 4)
     throw UsageError("--one needs 'scene/object/method/seed' (or 'scene object method seed'), got '" + text + "'");
   BenchTrial t;
-  const long scene = ParseInt(parts[0], "--one scene");
   const long seed = ParseInt(parts[3], "--one seed");
-  if (scene < 0 || seed < 0) throw UsageError("--one scene and seed must be >= 0, got '" + text + "'");
-  t.scene = static_cast<int>(scene);
+  if (seed < 0) throw UsageError("--one seed must be >= 0, got '" + text + "'");
+  t.scene = parts[0];
   t.object = parts[1];
   t.method = parts[2];
   t.seed = static_cast<uint64_t>(seed);

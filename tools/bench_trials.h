@@ -10,10 +10,10 @@
 namespace switchopt {
 
 struct BenchTrial {
-  int scene = 0;
+  std::string scene;        // a shipped scene id ("10") or a scene file's name ("my_table.xml")
   std::string object, method;
   uint64_t seed = 0;
-  std::string Key() const;  // "10/035_power_drill/switchopt/3": no spaces, safe unquoted in a shell
+  std::string Key() const;  // "10/035_power_drill/switchopt/3", "my_table.xml/035_power_drill/switchopt/3"
 };
 
 // Parses a key, with '/' or whitespace as the separator ("10 035_power_drill switchopt 3" also works).
@@ -21,7 +21,7 @@ struct BenchTrial {
 BenchTrial ParseTrialKey(const std::string& text);
 
 struct BenchGrid {
-  std::vector<int> scenes;
+  std::vector<std::string> scenes;  // labels, as BenchTrial::scene
   std::vector<std::vector<std::string>> objects;  // per scene, in scene-file order
   std::vector<std::string> methods;
   int trials = 0;

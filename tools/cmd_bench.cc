@@ -23,8 +23,14 @@ const std::set<std::string>& GridFlags() {
   return names;
 }
 
+// Input files are not tuning: their paths differ between machines, so their names and hashes are the
+// folder's identity instead (BenchInputs::Identity), and --list forwards them with absolute paths.
+bool IsInputFlag(const std::string& name) {
+  return name == "scene-file" || name == "scene-files" || name == "grasp-file" || name == "grasp-dir";
+}
+
 bool IsBenchFlag(const std::string& name) {
-  return GridFlags().count(name) || name == "out" || name == "one" || name == "allow-mixed-code";
+  return GridFlags().count(name) || IsInputFlag(name) || name == "out" || name == "one" || name == "allow-mixed-code";
 }
 
 std::string ShellQuote(const std::string& s) {
@@ -55,17 +61,6 @@ std::vector<T> Unique(const std::vector<T>& items) {
   return out;
 }
 
-std::vector<int> ParseScenes(const std::vector<std::string>& items) {
-  std::vector<int> scenes;
-  for (const std::string& s : items) {
-    const long id = ParseInt(s, "--scenes");
-    if (id < 0) throw UsageError("--scenes: scene ids are >= 0, got " + s);
-    ScenePath(static_cast<int>(id));  // unknown scene: std::invalid_argument listing the shipped ones
-    scenes.push_back(static_cast<int>(id));
-  }
-  return Unique(scenes);
-}
-
 std::vector<std::string> ResolveMethods(const std::vector<std::string>& requested) {
   if (requested == std::vector<std::string>{"all"}) return MethodNames();
   for (const std::string& m : requested)
@@ -74,22 +69,29 @@ std::vector<std::string> ResolveMethods(const std::vector<std::string>& requeste
   return Unique(requested);
 }
 
-// Per scene, the requested objects that the scene has ("all": every object). An object that no selected
-// scene has is a usage error, not an empty benchmark.
-std::vector<std::vector<std::string>> ResolveObjects(const std::vector<int>& scenes,
-                                                     const BenchWorlds& worlds,
+// Per scene, the requested objects that the scene has ("all": every object that has grasps: with grasp
+// files, the objects they hold). An object that no selected scene has, or that has no grasp file, is a
+// usage error, not an empty benchmark.
+std::vector<std::vector<std::string>> ResolveObjects(const std::vector<std::string>& scenes, const BenchWorlds& worlds,
+                                                     const BenchInputs& inputs,
                                                      const std::vector<std::string>& requested) {
   const bool all = requested == std::vector<std::string>{"all"};
+  for (const std::string& o : all ? std::vector<std::string>{} : requested)
+    if (!inputs.HasGrasps(o))
+      throw UsageError("--objects: '" + o + "' has no grasp file (" + (inputs.grasp_file.empty()
+          ? "no " + inputs.GraspFileFor(o) : "--grasp-file '" + inputs.grasp_file + "' holds " + inputs.grasp_file_object) + ")");
   std::vector<std::vector<std::string>> out;
   std::set<std::string> found;
-  for (int scene : scenes) {
+  for (const std::string& scene : scenes) {
     const std::vector<std::string>& names = worlds.at(scene)->Any().object_names();
     out.emplace_back();
     for (const std::string& o : all ? names : Unique(requested))
-      if (std::find(names.begin(), names.end(), o) != names.end()) out.back().push_back(o), found.insert(o);
+      if (std::find(names.begin(), names.end(), o) != names.end() && inputs.HasGrasps(o))
+        out.back().push_back(o), found.insert(o);
   }
   for (const std::string& o : all ? std::vector<std::string>{} : requested)
     if (!found.count(o)) throw UsageError("--objects: no selected scene has object '" + o + "' (see 'switchopt scenes')");
+  if (found.empty()) throw UsageError("--objects: no selected scene has an object with a grasp file");
   return out;
 }
 
@@ -124,7 +126,7 @@ void PrintList(const std::vector<BenchTrial>& trials, const std::string& dir, co
 int RunOne(const std::string& key_text, const std::string& dir, const BenchSettings& settings, bool allow_mixed_code) {
   const BenchTrial trial = ParseTrialKey(key_text);
   ResolveMethods({trial.method});
-  ScenePath(trial.scene);  // bad key parts are usage errors (exit 2), not failed trials
+  settings.inputs.ScenePath(trial.scene);  // bad key parts are usage errors (exit 2), not failed trials
   PrepareOutputDir(dir, "--out");
   const FolderLock lock(dir, FolderLock::Mode::kShared);
   ClaimExperimentFolder(dir, settings.id, allow_mixed_code);
@@ -135,8 +137,9 @@ int RunOne(const std::string& key_text, const std::string& dir, const BenchSetti
     std::fprintf(stderr, "%s: already in %s, skipped\n", trial.Key().c_str(), ResultsPath(dir).c_str());
     return 0;
   }
-  const auto worlds = LoadWorlds({trial.scene}, settings.base);
+  const auto worlds = LoadWorlds({trial.scene}, settings.inputs, settings.base);
   worlds.at(trial.scene)->Any().ObjectBody(trial.object);  // unknown object: std::invalid_argument (exit 2)
+  if (!settings.inputs.HasGrasps(trial.object)) throw UsageError(trial.Key() + ": the object has no grasp file");
   const nlohmann::json line = RunBenchTrial(*worlds.at(trial.scene), settings, trial);
   if (!ResultsWriter(ResultsPath(dir)).AppendUnlessRecorded(line, trial.Key()))
     std::fprintf(stderr, "%s: duplicate: another writer recorded it meanwhile; this run's result is discarded\n",
@@ -177,11 +180,13 @@ int RunBench(Flags& flags) {
   if (one) {
     for (const auto& [name, value] : flags.given())
       if (GridFlags().count(name)) throw UsageError("--one runs one trial; --" + name + " does not apply");
+    settings.inputs = ReadBenchInputs(flags, true);
     flags.Finish();
-    settings.id = CurrentExperiment(TuningFlags(flags, false));
+    settings.id = CurrentExperiment(TuningFlags(flags, false), settings.inputs.Identity());
     return RunOne(*one, dir, settings, allow_mixed_code);
   }
-  const std::vector<int> scenes = ParseScenes(flags.StringList("scenes", {"10", "25", "27", "33", "148"}));
+  settings.inputs = ReadBenchInputs(flags, false);
+  const std::vector<std::string>& scenes = settings.inputs.scenes;
   const std::vector<std::string> objects = flags.StringList("objects", {"all"});
   const std::vector<std::string> methods = ResolveMethods(flags.StringList("methods", {"all"}));
   const int trials = static_cast<int>(flags.Int("trials", 50, 1, 1000000));
@@ -189,17 +194,18 @@ int RunBench(Flags& flags) {
   settings.jobs = static_cast<int>(flags.Int("jobs", 1, 1, 256));
   const bool list = flags.Bool("list");
   flags.Finish();
-  settings.id = CurrentExperiment(TuningFlags(flags, false));
+  settings.id = CurrentExperiment(TuningFlags(flags, false), settings.inputs.Identity());
   // Concurrent trials each on all cores would oversubscribe them; --threads given explicitly wins.
   if (settings.jobs > 1 && !flags.given().count("threads")) settings.base.threads = 1;
 
-  const auto worlds = LoadWorlds(scenes, settings.base);
-  const BenchGrid grid{scenes, ResolveObjects(scenes, worlds, objects), methods, trials, seed0};
+  const auto worlds = LoadWorlds(scenes, settings.inputs, settings.base);
+  const BenchGrid grid{scenes, ResolveObjects(scenes, worlds, settings.inputs, objects), methods, trials, seed0};
   const std::vector<BenchTrial> all = ExpandTrials(grid);
   if (list) {
     // Listed trials run side by side, so they default to one thread each, like --jobs > 1.
     std::string forwarded = TuningFlags(flags, true);
     if (!flags.given().count("threads")) forwarded = "--threads 1" + (forwarded.empty() ? "" : " " + forwarded);
+    for (const auto& [name, value] : settings.inputs.ForwardedFlags()) forwarded += " --" + name + " " + ShellQuote(value);
     if (allow_mixed_code) forwarded += " --allow-mixed-code";
     PrintList(all, dir, forwarded);
     return 0;

@@ -1,5 +1,6 @@
 // `switchopt render --result DIR/result.json`: re-executes the saved final trajectory (physics is
-// deterministic) and re-renders filmstrip.png and plan.png next to it, or into --out.
+// deterministic) and re-renders filmstrip.png and plan.png next to it, or into --out; with --video FILE.mp4
+// also the execution as a video. A result planned in a scene file needs --scene-file (the same file).
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -23,12 +24,30 @@ void CheckWithinLimits(const World& world, const Trajectory& x, const std::strin
                                     "] is outside the joint's limits");
 }
 
+// The World the result was planned in, with the arm of its answer: its shipped scene, or for a scene-file
+// result the --scene-file given, which must be the same file (name and content hash) the result names.
+std::unique_ptr<World> LoadResultWorld(const TrialResult& r, const std::optional<std::string>& scene_file,
+                                       const std::string& path) {
+  if (!scene_file) {
+    if (r.scene < 0)
+      throw UsageError(path + " was planned in the scene file '" + r.scene_file + "': give it with --scene-file PATH");
+    return World::Load(r.scene, ParseArm(r.arm));
+  }
+  auto world = std::make_unique<World>(LoadRobotDescription(DefaultUrdfPath()), *scene_file, ParseArm(r.arm));
+  if (!r.scene_hash.empty() && world->scene_hash() != r.scene_hash)
+    throw UsageError("--scene-file '" + *scene_file + "' (" + world->scene_hash() + ") is not the scene " + path +
+                     " was planned in ('" + r.scene_file + "', " + r.scene_hash + ")");
+  return world;
+}
+
 }  // namespace
 
 int RunRender(Flags& flags) {
   const auto path = flags.OptionalString("result");
   if (!path) throw UsageError("--result FILE is required (a result.json written by switchopt trial)");
   const FigureOptions figures = ReadFigureFlags(flags);
+  const VideoRequest video = ReadVideoFlags(flags, figures);
+  const std::optional<std::string> scene_file = flags.OptionalString("scene-file");
   const std::string out = flags.String("out", std::filesystem::path(*path).parent_path().string());
   flags.Finish();
   std::ifstream in(*path);
@@ -46,11 +65,13 @@ int RunRender(Flags& flags) {
     throw std::invalid_argument(*path + ": " + e.what());
   }
   if (r.trajectory.size() < 2) throw std::invalid_argument(*path + ": the result's trajectory needs at least 2 waypoints");
-  auto world = World::Load(r.scene, ParseArm(r.arm));  // the arm that planned the answer
+  const auto world = LoadResultWorld(r, scene_file, *path);
   CheckWithinLimits(*world, r.trajectory, *path);
   PrepareOutputDir(out.empty() ? "." : out, "--out");
+  PrepareVideo(video);
   const ExecutionResult execution = ExecuteTrial(*world, &r);
   WriteTrialFigures(*world, r, execution, out.empty() ? "." : out, figures);
+  WriteTrialVideo(*world, execution, video);
   return 0;
 }
 

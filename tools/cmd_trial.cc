@@ -26,20 +26,24 @@ void WriteText(const std::string& path, const std::string& text) {
 
 int RunTrialCommand(Flags& flags) {
   TrialOptions o;
-  o.scene = static_cast<int>(flags.Int("scene", o.scene, 0, 1 << 30));
+  ReadSceneFlags(flags, &o, false);
   o.object = flags.String("object", o.object);
+  ReadGraspFileFlags(flags, &o);
   o.method = flags.String("method", o.method);
   o.seed = static_cast<uint64_t>(flags.Int("seed", 0, 0, 1L << 62));
   const std::string out_dir = flags.String("out", "results/trial");
   const bool no_execute = flags.Bool("no-execute");
   const bool render = flags.Bool("render");
   const FigureOptions figures = ReadFigureFlags(flags);
+  const VideoRequest video = ReadVideoFlags(flags, figures);
   ReadTrialTuningFlags(flags, &o);
   flags.Finish();
   if (render && no_execute) throw UsageError("--render shows the execution: it cannot go with --no-execute");
+  if (!video.path.empty() && no_execute) throw UsageError("--video shows the execution: it cannot go with --no-execute");
 
   PrepareOutputDir(out_dir, "--out");  // before the trial: a bad --out must not cost a whole trial
-  const TrialWorlds worlds(o.scene, o.arm, o.problem.query_distance_m);
+  PrepareVideo(video);
+  const TrialWorlds worlds(TrialScenePath(o), o.arm, o.problem.query_distance_m);
   TrialResult r = RunArmTrial(worlds, o);
   const World& world = worlds.Get(r.arm);  // the arm of the answer
   ExecutionResult execution;
@@ -56,14 +60,20 @@ int RunTrialCommand(Flags& flags) {
       exit_code = 1;
     }
   }
+  try {
+    WriteTrialVideo(world, execution, video);
+  } catch (const std::exception& e) {  // the planning result above is kept
+    std::fprintf(stderr, "switchopt trial: error: video failed: %s\n", e.what());
+    exit_code = 1;
+  }
   // The generator yields at most as many distinct grasps as its pool holds for the object; say so rather
   // than let --grasps K suggest K candidates were planned over.
   if (r.grasps < o.grasps)
     std::printf("note: %s has only %d distinct grasp candidates; the trial used %d of the %d requested (--grasps)\n",
                 r.object.c_str(), r.grasps, r.grasps, o.grasps);
-  std::printf("scene %d %s %s seed %lu arm %s: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
+  std::printf("scene %s %s %s seed %lu arm %s: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
               "switches %zu initial %d final %d execution %s -> %s\n",
-              r.scene, r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed), r.arm.c_str(),
+              r.SceneLabel().c_str(), r.object.c_str(), r.method.c_str(), static_cast<unsigned long>(r.seed), r.arm.c_str(),
               r.success ? "SUCCESS" : "FAILURE", r.best_merit, r.time_to_best_ms, r.time_to_finish_ms, r.iterations,
               r.switches.size(), r.initial_target, r.final_target,
               !r.execution ? "skipped" : (r.execution->success ? "lifted" : "failed"), out_dir.c_str());

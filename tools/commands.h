@@ -13,5 +13,6 @@ int RunTrialCommand(Flags& flags);
 int RunBench(Flags& flags);
 int RunReport(Flags& flags);
 int RunRender(Flags& flags);
+int RunImportGrasps(Flags& flags);
 
 }  // namespace switchopt

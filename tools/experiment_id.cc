@@ -34,7 +34,9 @@ std::string Hex(uint64_t h) {
 std::string ExperimentPath(const std::string& dir) { return dir + "/experiment.json"; }
 
 nlohmann::json IdJson(const ExperimentId& id) {
-  return {{"tuning", id.tuning}, {"code_version", id.code_version}, {"data_fingerprint", id.data_fingerprint}};
+  nlohmann::json j = {{"tuning", id.tuning}, {"code_version", id.code_version}, {"data_fingerprint", id.data_fingerprint}};
+  if (!id.inputs.empty()) j["inputs"] = id.inputs;  // folders of shipped scenes and generated grasps stay as they were
+  return j;
 }
 
 // Publishes `text` as `path` only if `path` does not exist: write a private file, then link() it, which
@@ -66,7 +68,9 @@ std::string DataFingerprint() {
   return "urdf " + Hex(urdf) + " scenes " + Hex(scenes);
 }
 
-ExperimentId CurrentExperiment(const std::string& tuning) { return {tuning, CodeVersion(), DataFingerprint()}; }
+ExperimentId CurrentExperiment(const std::string& tuning, const std::string& inputs) {
+  return {tuning, CodeVersion(), DataFingerprint(), inputs};
+}
 
 void StampLine(const ExperimentId& id, nlohmann::json* line) {
   line->update(IdJson(id));
@@ -75,6 +79,9 @@ void StampLine(const ExperimentId& id, nlohmann::json* line) {
 std::string IdentityMismatch(const nlohmann::json& line, const ExperimentId& id, bool allow_mixed_code) {
   const std::string tuning = line.value("tuning", "");
   if (tuning != id.tuning) return "other tuning flags ('" + tuning + "', this run: '" + id.tuning + "')";
+  const std::string inputs = line.value("inputs", "");
+  if (inputs != id.inputs)
+    return "other scene or grasp files ('" + inputs + "', this run: '" + id.inputs + "')";
   if (allow_mixed_code) return "";
   // Lines written before these fields existed have neither: their code is unknown, so it is other code.
   const std::string code = line.value("code_version", "(not recorded)");
@@ -85,7 +92,8 @@ std::string IdentityMismatch(const nlohmann::json& line, const ExperimentId& id,
 }
 
 std::string MismatchAdvice(const std::string& why) {
-  return std::string("; use another --out") + (why.rfind("other tuning", 0) == 0 ? "" : " or --allow-mixed-code");
+  const bool never_mixed = why.rfind("other tuning", 0) == 0 || why.rfind("other scene or grasp", 0) == 0;
+  return std::string("; use another --out") + (never_mixed ? "" : " or --allow-mixed-code");
 }
 
 void ClaimExperimentFolder(const std::string& dir, const ExperimentId& id, bool allow_mixed_code) {

@@ -16,20 +16,21 @@ struct ExperimentId {
   std::string tuning;            // the tuning flags as given (see cmd_bench.cc)
   std::string code_version;      // CodeVersion()
   std::string data_fingerprint;  // DataFingerprint()
+  std::string inputs;            // the scene and grasp files' names and hashes (BenchInputs::Identity), "" = none
 };
 
 // "urdf <16 hex> scenes <16 hex>": hashes of the URDF and of every shipped scene file (name and bytes)
 // under DataDirectory().
 std::string DataFingerprint();
 
-// This binary's identity with the given tuning flags.
-ExperimentId CurrentExperiment(const std::string& tuning);
+// This binary's identity with the given tuning flags and input files.
+ExperimentId CurrentExperiment(const std::string& tuning, const std::string& inputs);
 
-// Writes the three fields into a results line.
+// Writes the fields into a results line ("inputs" only when there are input files).
 void StampLine(const ExperimentId& id, nlohmann::json* line);
 
 // "" when `line` (a results line or experiment.json) has the identity `id`, else a one-line reason.
-// Other code or data is accepted when `allow_mixed_code`; other tuning never is.
+// Other code or data is accepted when `allow_mixed_code`; other tuning or input files never are.
 std::string IdentityMismatch(const nlohmann::json& line, const ExperimentId& id, bool allow_mixed_code);
 
 // What to do about a mismatch `why` (from IdentityMismatch): "; use another --out[ or --allow-mixed-code]".

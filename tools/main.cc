@@ -20,19 +20,20 @@ struct Command {
 const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
       {"fk", {switchopt::RunFk, "forward kinematics of a frame: --joints T,A1..A7 [--frame NAME]"}},
-      {"scenes", {switchopt::RunScenes, "list the scenes and their objects as JSON"}},
-      {"grasps", {switchopt::RunGrasps, "grasp candidates as JSON: --scene S --object O [--count K] [--seed N] [--out FILE]"}},
-      {"render", {switchopt::RunRender, "re-render a saved trial: --result DIR/result.json [--width --height --frames --camera]"}},
+      {"scenes", {switchopt::RunScenes, "list the scenes and their objects as JSON; --scene-file PATH checks your own"}},
+      {"grasps", {switchopt::RunGrasps, "grasp candidates as JSON: --scene S|--scene-file PATH --object O [--count K] [--seed N] [--out FILE]"}},
+      {"import-grasps", {switchopt::RunImportGrasps, "a Fetch grasp file as a grasp set: --format scenereplica|mgg --in FILE --object ID --out FILE"}},
+      {"render", {switchopt::RunRender, "re-render a saved trial: --result DIR/result.json [--scene-file PATH] [--video FILE.mp4] [--width --height --frames --camera]"}},
       {"bench", {switchopt::RunBench, "the Table I protocol: [--scenes ..] [--objects ..] [--methods ..] [--trials N] --out DIR [--list|--one KEY]"}},
       {"report", {switchopt::RunReport, "Table I and Fig. 2 from a bench: DIR [--allow-incomplete] [--min-trials N] [--no-plot]"}},
-      {"trial", {switchopt::RunTrialCommand, "one trial: --scene S --object O --method M [--seed N] [--out DIR]"}},
+      {"trial", {switchopt::RunTrialCommand, "one trial: --scene S|--scene-file PATH --object O --method M [--seed N] [--grasp-file F|--grasp-dir D] [--out DIR] [--video FILE.mp4]"}},
   };
   return commands;
 }
 
 void PrintUsage(std::FILE* out) {
   std::fprintf(out, "usage: switchopt <command> [flags]\n\ncommands:\n");
-  for (const auto& [name, c] : Commands()) std::fprintf(out, "  %-8s %s\n", name.c_str(), c.summary);
+  for (const auto& [name, c] : Commands()) std::fprintf(out, "  %-13s %s\n", name.c_str(), c.summary);
   std::fprintf(out, "\ntuning flags of trial and bench (defaults in parentheses):\n%s", switchopt::TrialTuningFlagsHelp().c_str());
 }
 

@@ -59,6 +59,33 @@ void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
   if (const std::string e = o->Validate(); !e.empty()) throw UsageError(e);
 }
 
+void ReadSceneFlags(Flags& f, TrialOptions* o, bool required) {
+  const std::optional<std::string> id = f.OptionalString("scene");
+  const std::optional<std::string> file = f.OptionalString("scene-file");
+  if (id && file) throw UsageError("--scene and --scene-file name the scene twice: give one");
+  if (file) {
+    if (file->empty()) throw UsageError("--scene-file needs a path");
+    o->scene = kSceneFromFile;
+    o->scene_file = *file;
+  } else if (id) {
+    const long scene = ParseInt(*id, "--scene");
+    if (scene < 0 || scene > (1L << 30)) throw UsageError("--scene must be a scene id (>= 0), got " + *id);
+    o->scene = static_cast<int>(scene);
+    o->scene_file.clear();
+  } else if (required) {
+    throw UsageError("--scene ID or --scene-file PATH is required");
+  }
+}
+
+void ReadGraspFileFlags(Flags& f, TrialOptions* o) {
+  const std::optional<std::string> file = f.OptionalString("grasp-file");
+  const std::optional<std::string> dir = f.OptionalString("grasp-dir");
+  if (file && dir) throw UsageError("--grasp-file and --grasp-dir both give the grasps: give one");
+  if ((file && file->empty()) || (dir && dir->empty())) throw UsageError("--grasp-file / --grasp-dir need a path");
+  if (file) o->grasp_file = *file;
+  if (dir) o->grasp_file = *dir + "/" + o->object + ".json";
+}
+
 std::string TrialTuningFlagsHelp() {
   // Printed from a default-constructed TrialOptions, so the help can never disagree with the code.
   const TrialOptions o;

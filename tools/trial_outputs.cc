@@ -1,5 +1,10 @@
 #include "tools/trial_outputs.h"
 
+#include <filesystem>
+
+#include "render/video_writer.h"
+#include "tools/output_dir.h"
+
 namespace switchopt {
 
 ExecutionResult ExecuteTrial(const World& world, TrialResult* r) {
@@ -25,7 +30,7 @@ void WriteTrialFigures(const World& world, const TrialResult& r, const Execution
   render::WriteFilmstrip(world, execution, dir + "/filmstrip.png", options.filmstrip);
   render::PlanImageOptions plan = options.plan;
   if (plan.label.empty())
-    plan.label = "scene " + std::to_string(r.scene) + " " + r.object + " " + r.method + ": pink initial, green final";
+    plan.label = "scene " + r.SceneLabel() + " " + r.object + " " + r.method + ": pink initial, green final";
   render::WritePlanImage(world, r.initial_trajectory, r.trajectory, r.grasp_positions_world, dir + "/plan.png", plan);
 }
 
@@ -46,6 +51,34 @@ FigureOptions ReadFigureFlags(Flags& flags) {
   }
   if (const std::string e = o.filmstrip.Validate(); !e.empty()) throw UsageError(e);
   return o;
+}
+
+}  // namespace switchopt
+
+namespace switchopt {
+
+VideoRequest ReadVideoFlags(Flags& flags, const FigureOptions& figures) {
+  VideoRequest v;
+  v.path = flags.String("video", "");
+  v.options.width = static_cast<int>(flags.Int("video-width", v.options.width, 16, 4096));
+  v.options.height = static_cast<int>(flags.Int("video-height", v.options.height, 16, 4096));
+  v.options.max_frames = static_cast<int>(flags.Int("video-frames", v.options.max_frames, 0, 100000));
+  v.options.camera = figures.filmstrip.camera;
+  if (const std::string e = v.options.Validate(); !e.empty()) throw UsageError("--video-width/--video-height: " + e);
+  if (flags.given().count("video") && v.path.empty()) throw UsageError("--video needs a file name (FILE.mp4)");
+  return v;
+}
+
+void PrepareVideo(const VideoRequest& v) {
+  if (v.path.empty()) return;
+  if (std::filesystem::is_directory(v.path)) throw UsageError("--video '" + v.path + "' must name a file (FILE.mp4)");
+  const std::string parent = std::filesystem::path(v.path).parent_path().string();
+  if (!parent.empty()) PrepareOutputDir(parent, "--video");
+  render::FfmpegProgram();  // a missing ffmpeg: exit 1 before the trial, not after it
+}
+
+void WriteTrialVideo(const World& world, const ExecutionResult& execution, const VideoRequest& video) {
+  if (!video.path.empty()) render::WriteExecutionVideo(world, execution, video.path, video.options);
 }
 
 }  // namespace switchopt

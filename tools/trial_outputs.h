@@ -26,4 +26,16 @@ void WriteTrialFigures(const World& world, const TrialResult& r, const Execution
 // --width --height --frames --camera "lookat_x,lookat_y,lookat_z,distance,azimuth_deg,elevation_deg".
 FigureOptions ReadFigureFlags(Flags& flags);
 
+// --video FILE.mp4 [--video-width W --video-height H --video-frames N] (the camera is --camera's).
+struct VideoRequest {
+  std::string path;  // "" = no video
+  render::VideoOptions options;
+};
+VideoRequest ReadVideoFlags(Flags& flags, const FigureOptions& figures);
+// When a video is asked for, checks up front that the file's folder is usable (UsageError) and ffmpeg is
+// there (std::runtime_error: exit 1), so that neither costs a trial.
+void PrepareVideo(const VideoRequest& video);
+// Writes the video of `execution` (render::WriteExecutionVideo) when one was asked for.
+void WriteTrialVideo(const World& world, const ExecutionResult& execution, const VideoRequest& video);
+
 }  // namespace switchopt

@@ -1,0 +1,45 @@
+// VideoWriter: RGB frames piped raw into the `ffmpeg` command (Debian's ffmpeg, libx264), written as an
+// H.264 MP4 (yuv420p, so every player shows it).
+//
+// The program is "ffmpeg" on PATH, or the value of the environment variable SWITCHOPT_FFMPEG (a name on
+// PATH or a path), e.g. to use another build or, in tests, a program that does not exist. FfmpegProgram()
+// finds it up front, so a missing ffmpeg is reported before any work (std::runtime_error, one line).
+// ffmpeg's own messages go to a temporary file; the last of them is part of the error when it fails.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdio>
+#include <string>
+
+#include "render/image.h"
+
+namespace switchopt::render {
+
+// The ffmpeg program to run (SWITCHOPT_FFMPEG or "ffmpeg"), resolved on PATH. Throws std::runtime_error
+// "ffmpeg not found: ..." naming what was looked for and how to install it.
+std::string FfmpegProgram();
+
+class VideoWriter {
+ public:
+  // Starts ffmpeg writing `path` from width x height frames at `fps` (width and height even: yuv420p
+  // halves the chroma planes). Throws std::invalid_argument for bad sizes, std::runtime_error when
+  // ffmpeg is missing or cannot start.
+  VideoWriter(const std::string& path, int width, int height, double fps);
+  ~VideoWriter();  // kills and reaps ffmpeg if Finish() was not reached
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // Throws std::invalid_argument for a frame of another size, std::runtime_error when ffmpeg stopped.
+  void Write(const Image& frame);
+  // Closes the pipe and waits for ffmpeg; throws std::runtime_error (with ffmpeg's last message) when it failed.
+  void Finish();
+
+ private:
+  std::string path_, log_path_;
+  int width_, height_;
+  pid_t pid_ = -1;
+  std::FILE* pipe_ = nullptr;
+};
+
+}  // namespace switchopt::render
