@@ -41,11 +41,14 @@ target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest
 gtest_discover_tests(grasp_families_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 switchopt_test(ompl_test switchopt_planner ompl_test.cc)
 switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
+switchopt_test(grasp_import_test switchopt_grasp grasp_import_test.cc)
 
 # tools/: the command line, bench and report
 switchopt_cli_test(cli_test "" cli_test.cc)
 switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
 switchopt_cli_test(bad_input_test "" bad_input_test.cc)
+# Your own scene and grasp files, the Fetch grasp import and videos, through the binary (scene_file_test.cc).
+switchopt_cli_test(scene_file_test nlohmann_json::nlohmann_json scene_file_test.cc)
 target_include_directories(bad_input_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Fuzz: mutated input files through the binary (tests/fuzz/). Labelled "fuzz", not "e2e": the sanitizer
