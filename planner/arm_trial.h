@@ -29,6 +29,9 @@ class TrialWorlds {
   // Loads the scene file (shipped or the user's: TrialScenePath) for each arm of `arm_option`, with the
   // query distance set.
   TrialWorlds(const std::string& scene_path, const std::string& arm_option, double query_distance_m);
+  // The same for a shipped scene by id.
+  TrialWorlds(int scene_id, const std::string& arm_option, double query_distance_m)
+      : TrialWorlds(ScenePath(scene_id), arm_option, query_distance_m) {}
   // The World of `arm`; std::invalid_argument if that arm was not loaded.
   const World& Get(Arm arm) const;
   const World& Get(const std::string& arm_name) const { return Get(ParseArm(arm_name)); }

@@ -49,6 +49,7 @@ switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
 switchopt_cli_test(bad_input_test "" bad_input_test.cc)
 # Your own scene and grasp files, the Fetch grasp import and videos, through the binary (scene_file_test.cc).
 switchopt_cli_test(scene_file_test nlohmann_json::nlohmann_json scene_file_test.cc)
+target_include_directories(scene_file_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(bad_input_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Fuzz: mutated input files through the binary (tests/fuzz/). Labelled "fuzz", not "e2e": the sanitizer

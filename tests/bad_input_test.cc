@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "tests/fuzz/cli_run.h"
+#include "tests/text_files.h"
 
 namespace switchopt {
 namespace {
@@ -18,14 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using fuzz::CliOutcome;
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void WriteText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using testing_files::ReadText;
+using testing_files::WriteText;
 
 // A private copy of the shipped data, so each case can break one file.
 class BadInputTest : public ::testing::Test {

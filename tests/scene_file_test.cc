@@ -12,6 +12,9 @@
 #include <regex>
 #include <sstream>
 
+#include "tests/text_files.h"
+
+namespace switchopt {
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,14 +26,8 @@ struct Run {
   int err_lines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
 };
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void WriteText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using testing_files::ReadText;
+using testing_files::WriteText;
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
@@ -171,7 +168,7 @@ TEST_F(SceneFileTest, MalformedGraspFilesAreOneLineNamingTheField) {
        {"object", "'005_tomato_soup_can'", "trial's object is 'my_box'"}},
       {"too_wide.json", "\"opening_m\": 0.056", "\"opening_m\": 0.12", {"grasps[0].opening_m", "outside [0, 0.09]"}},
       {"not_json.json", "\\]\\s*\\}\\s*$", "", {"not valid JSON"}},
-      {"bad_quaternion.json", "0.7071068, 0, 0.7071068, 0", "0.7, 0, 0.7, 0", {"grasps[0].T_object_grasp.quaternion_wxyz"}},
+      {"bad_quaternion.json", "\\[1, 0, 0, 0\\]", "[1, 0, 0.1, 0]", {"grasps[0].T_object_grasp.quaternion_wxyz"}},
   };
   for (const auto& [name, pattern, with, needles] : cases) {
     const std::string changed = std::regex_replace(text, std::regex(pattern), with, std::regex_constants::format_first_only);
@@ -185,6 +182,31 @@ TEST_F(SceneFileTest, MalformedGraspFilesAreOneLineNamingTheField) {
   ExpectRefused("bench --scene-file " + scene() + " --grasp-file " + dir_ + "/too_wide.json --out " + dir_ + "/b", {"opening_m"});
   ExpectRefused("trial --scene-file " + scene() + " --object my_box --grasp-file " + dir_ + "/none.json --out " + dir_ + "/t",
                 {"cannot read grasp file", "none.json"});
+}
+
+// A SceneReplica-format file (tests/data: grasps in the shipped drill's body frame, as Fetch wrist_roll
+// poses; one needs the Fetch's full 0.10 m) imported and planned on scene 10's drill, then executed.
+TEST_F(SceneFileTest, ImportedSceneReplicaGraspsPlanAndExecuteOnSceneTenDrill) {
+  const std::string in = Data("fetch_gripper-035_power_drill.json"), out = dir_ + "/drill.json";
+  const Run imported = Cli("import-grasps --format scenereplica --in " + in + " --object 035_power_drill --out " + out);
+  ASSERT_EQ(imported.code, 0) << imported.err;
+  EXPECT_NE(imported.err.find("12 of 13 grasps"), std::string::npos) << imported.err;
+  EXPECT_NE(imported.err.find("dropped: 1 need more than the 0.09 m opening"), std::string::npos) << imported.err;
+  const Run r = Cli("trial --scene 10 --object 035_power_drill --grasp-file " + out + " --out " + dir_ + "/trial --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json result = json::parse(ReadText(dir_ + "/trial/result.json"));
+  EXPECT_TRUE(result["success"].get<bool>());
+  EXPECT_TRUE(result["execution"]["success"].get<bool>()) << result["execution"].dump();
+  EXPECT_EQ(result["grasp_file"], "drill.json");
+  EXPECT_EQ(result["scene_file"], "scene_10.xml");
+  EXPECT_EQ(result["grasps"], 12);
+  // Malformed input files of the importer: exit 2, one line naming the field.
+  WriteText(dir_ + "/bad.json", "{\"grasps\": [{\"pose\": [0, 0, 0, 0, 0, 0]}]}");
+  ExpectRefused("import-grasps --format scenereplica --in " + dir_ + "/bad.json --object x --out " + dir_ + "/o.json",
+                {"bad.json", "grasps[0].pose"});
+  ExpectRefused("import-grasps --format mgg --in " + in + " --object x --out " + dir_ + "/o.json", {"gripper: missing"});
+  ExpectRefused("import-grasps --format graspit --in " + in + " --object x --out " + dir_ + "/o.json", {"unknown grasp format"});
+  ExpectRefused("import-grasps --format mgg --in " + dir_ + "/none.json --object x --out " + dir_ + "/o.json", {"cannot read"});
 }
 
 bool HaveFfmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
@@ -225,3 +247,4 @@ TEST_F(SceneFileTest, MissingFfmpegIsOneClearLineBeforeTheTrial) {
 }
 
 }  // namespace
+}  // namespace switchopt

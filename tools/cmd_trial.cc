@@ -68,7 +68,7 @@ int RunTrialCommand(Flags& flags) {
   }
   // The generator yields at most as many distinct grasps as its pool holds for the object; say so rather
   // than let --grasps K suggest K candidates were planned over.
-  if (r.grasps < o.grasps)
+  if (r.grasps < o.grasps && o.grasp_file.empty())
     std::printf("note: %s has only %d distinct grasp candidates; the trial used %d of the %d requested (--grasps)\n",
                 r.object.c_str(), r.grasps, r.grasps, o.grasps);
   std::printf("scene %s %s %s seed %lu arm %s: %s best_merit %.5f time_to_best %.0f ms finish %.0f ms iterations %d "
