@@ -259,7 +259,8 @@ TEST(BenchTrialsTest, KeysRoundTripAndEveryMethodSharesTheSeed) {
   EXPECT_EQ(ParseTrialKey(t.Key()).Key(), t.Key());
   EXPECT_THROW(ParseTrialKey("10/035_power_drill/switchopt"), std::invalid_argument);
   EXPECT_THROW(ParseTrialKey("10/035_power_drill/switchopt/x"), std::invalid_argument);
-  const std::vector<BenchTrial> trials = ExpandTrials({{10, 25}, {{"a", "b"}, {"c"}}, {"single", "switchopt"}, 3, 5});
+  EXPECT_EQ(ParseTrialKey("my_table.xml/my_box/switchopt/0").scene, "my_table.xml");  // a scene file's name
+  const std::vector<BenchTrial> trials = ExpandTrials({{"10", "25"}, {{"a", "b"}, {"c"}}, {"single", "switchopt"}, 3, 5});
   ASSERT_EQ(trials.size(), 3u * 3u * 2u);
   EXPECT_EQ(trials[0].Key(), "10/a/single/5");
   EXPECT_EQ(trials[1].Key(), "10/a/switchopt/5");

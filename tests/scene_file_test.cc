@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
   int err_lines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
@@ -50,7 +50,7 @@ class SceneFileTest : public ::testing::Test {
   std::string grasps() const { return dir_ + "/grasps/my_box.json"; }
 
   // `env` is prepended to the command ("VAR=value "); stdin closed, so a prompt fails instead of waiting.
-  Run Cli(const std::string& args, const std::string& env = "") const {
+  CliRun Cli(const std::string& args, const std::string& env = "") const {
     const std::string out = dir_ + "/stdout.txt", err = dir_ + "/stderr.txt";
     const std::string cmd = env + "timeout -k 5 120 " + std::string(SWITCHOPT_BINARY) + " " + args + " </dev/null >" +
                             Quote(out) + " 2>" + Quote(err);
@@ -60,7 +60,7 @@ class SceneFileTest : public ::testing::Test {
 
   // Exit 2, one stderr line holding every needle.
   void ExpectRefused(const std::string& args, const std::vector<std::string>& needles) const {
-    const Run r = Cli(args);
+    const CliRun r = Cli(args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(r.err_lines(), 1) << args << ": " << r.err;
     for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << n << " in: " << r.err;
@@ -82,7 +82,7 @@ class SceneFileTest : public ::testing::Test {
 const std::string kFast = " --arm right --threads 1 --n-it 30 --max-steps 40";
 
 TEST_F(SceneFileTest, HandWrittenSceneAndGraspFileRunATrialAndAreRecorded) {
-  const Run r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
+  const CliRun r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
                     "/trial --no-execute" + kFast);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("scene my_table.xml my_box switchopt"), std::string::npos) << r.out;
@@ -96,12 +96,12 @@ TEST_F(SceneFileTest, HandWrittenSceneAndGraspFileRunATrialAndAreRecorded) {
   EXPECT_TRUE(result["success"].get<bool>()) << result.dump().substr(0, 400);
 
   // `scenes --scene-file` checks the file and lists its objects.
-  const Run listed = Cli("scenes --scene-file " + scene());
+  const CliRun listed = Cli("scenes --scene-file " + scene());
   ASSERT_EQ(listed.code, 0) << listed.err;
   EXPECT_EQ(json::parse(listed.out)[0]["objects"], json({"005_tomato_soup_can", "my_box"}));
   // `grasps --scene-file` writes a set that --grasp-file reads back.
   ASSERT_EQ(Cli("grasps --scene-file " + scene() + " --object 005_tomato_soup_can --count 5 --out " + dir_ + "/can.json").code, 0);
-  const Run back = Cli("trial --scene-file " + scene() + " --object 005_tomato_soup_can --grasp-file " + dir_ +
+  const CliRun back = Cli("trial --scene-file " + scene() + " --object 005_tomato_soup_can --grasp-file " + dir_ +
                        "/can.json --out " + dir_ + "/can --no-execute" + kFast);
   EXPECT_EQ(back.code, 0) << back.err;
 }
@@ -111,7 +111,7 @@ TEST_F(SceneFileTest, BenchSweepsAFolderOfSceneFilesAndRefusesOtherFiles) {
   BrokenScene("scenes/my_table_b.xml", "pos=\"0.55 0.12 0.80\"", "pos=\"0.55 0.09 0.80\"");
   const std::string bench = "bench --scene-files " + dir_ + "/scenes --grasp-dir " + dir_ + "/grasps --methods switchopt " +
                             "--trials 1 --out " + dir_ + "/bench" + kFast;
-  const Run r = Cli(bench);
+  const CliRun r = Cli(bench);
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<std::string> keys;
   std::ifstream lines(dir_ + "/bench/results.jsonl");
@@ -124,7 +124,7 @@ TEST_F(SceneFileTest, BenchSweepsAFolderOfSceneFilesAndRefusesOtherFiles) {
   std::sort(keys.begin(), keys.end());
   // Only my_box has a grasp file, so the grid is 2 scene files x my_box x 1 method x 1 seed.
   EXPECT_EQ(keys, (std::vector<std::string>{"my_table.xml/my_box/switchopt/0", "my_table_b.xml/my_box/switchopt/0"}));
-  const Run report = Cli("report " + dir_ + "/bench --no-plot");
+  const CliRun report = Cli("report " + dir_ + "/bench --no-plot");
   ASSERT_EQ(report.code, 0) << report.err;
   const std::string table = ReadText(dir_ + "/bench/table.md");
   EXPECT_NE(table.find("Scene my_table_b.xml"), std::string::npos) << table;
@@ -133,7 +133,7 @@ TEST_F(SceneFileTest, BenchSweepsAFolderOfSceneFilesAndRefusesOtherFiles) {
   fs::rename(dir_ + "/scenes/my_table.xml.new", scene());
   ExpectRefused(bench, {"other scene or grasp files"});
   // --list carries the files, so each listed command runs on its own.
-  const Run list = Cli("bench --scene-file " + scene() + " --grasp-file " + grasps() + " --trials 1 --methods switchopt --list --out " + dir_ + "/listed");
+  const CliRun list = Cli("bench --scene-file " + scene() + " --grasp-file " + grasps() + " --trials 1 --methods switchopt --list --out " + dir_ + "/listed");
   ASSERT_EQ(list.code, 0) << list.err;
   EXPECT_NE(list.out.find("--one my_table.xml/my_box/switchopt/0"), std::string::npos) << list.out;
   EXPECT_NE(list.out.find("--scene-files " + scene()), std::string::npos) << list.out;
@@ -188,11 +188,11 @@ TEST_F(SceneFileTest, MalformedGraspFilesAreOneLineNamingTheField) {
 // poses; one needs the Fetch's full 0.10 m) imported and planned on scene 10's drill, then executed.
 TEST_F(SceneFileTest, ImportedSceneReplicaGraspsPlanAndExecuteOnSceneTenDrill) {
   const std::string in = Data("fetch_gripper-035_power_drill.json"), out = dir_ + "/drill.json";
-  const Run imported = Cli("import-grasps --format scenereplica --in " + in + " --object 035_power_drill --out " + out);
+  const CliRun imported = Cli("import-grasps --format scenereplica --in " + in + " --object 035_power_drill --out " + out);
   ASSERT_EQ(imported.code, 0) << imported.err;
   EXPECT_NE(imported.err.find("12 of 13 grasps"), std::string::npos) << imported.err;
   EXPECT_NE(imported.err.find("dropped: 1 need more than the 0.09 m opening"), std::string::npos) << imported.err;
-  const Run r = Cli("trial --scene 10 --object 035_power_drill --grasp-file " + out + " --out " + dir_ + "/trial --threads 1");
+  const CliRun r = Cli("trial --scene 10 --object 035_power_drill --grasp-file " + out + " --out " + dir_ + "/trial --threads 1");
   ASSERT_EQ(r.code, 0) << r.err;
   const json result = json::parse(ReadText(dir_ + "/trial/result.json"));
   EXPECT_TRUE(result["success"].get<bool>());
@@ -214,14 +214,14 @@ bool HaveFfmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0
 TEST_F(SceneFileTest, TrialAndRenderWriteAnExecutionVideo) {
   if (!HaveFfmpeg()) GTEST_SKIP() << "ffmpeg is not installed (apt-get install ffmpeg)";
   const std::string video = " --video-width 32 --video-height 24 --video-frames 6";
-  const Run r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
+  const CliRun r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
                     "/trial --video " + dir_ + "/trial/grasp.mp4" + video + kFast);
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir_ + "/trial/grasp.mp4"));
   EXPECT_GT(fs::file_size(dir_ + "/trial/grasp.mp4"), 500u);
   EXPECT_EQ(ReadText(dir_ + "/trial/grasp.mp4").substr(4, 4), "ftyp");  // an MP4 container
   // render --video re-executes the saved result in the same scene file.
-  const Run again = Cli("render --result " + dir_ + "/trial/result.json --scene-file " + scene() + " --out " + dir_ +
+  const CliRun again = Cli("render --result " + dir_ + "/trial/result.json --scene-file " + scene() + " --out " + dir_ +
                         "/again --width 32 --height 24 --frames 2 --video " + dir_ + "/again/grasp.mp4" + video);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_GT(fs::file_size(dir_ + "/again/grasp.mp4"), 500u);
@@ -233,7 +233,7 @@ TEST_F(SceneFileTest, TrialAndRenderWriteAnExecutionVideo) {
 }
 
 TEST_F(SceneFileTest, MissingFfmpegIsOneClearLineBeforeTheTrial) {
-  const Run r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
+  const CliRun r = Cli("trial --scene-file " + scene() + " --object my_box --grasp-file " + grasps() + " --out " + dir_ +
                         "/trial --video " + dir_ + "/trial/grasp.mp4" + kFast,
                     "SWITCHOPT_FFMPEG=/nonexistent/ffmpeg ");
   EXPECT_EQ(r.code, 1) << r.err;
@@ -241,7 +241,7 @@ TEST_F(SceneFileTest, MissingFfmpegIsOneClearLineBeforeTheTrial) {
   EXPECT_NE(r.err.find("ffmpeg not found"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("/nonexistent/ffmpeg"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ + "/trial/result.json"));  // refused before planning
-  const Run none = Cli("trial --video " + dir_ + "/v.mp4 --out " + dir_ + "/t" + kFast, "SWITCHOPT_FFMPEG=no_such_ffmpeg ");
+  const CliRun none = Cli("trial --video " + dir_ + "/v.mp4 --out " + dir_ + "/t" + kFast, "SWITCHOPT_FFMPEG=no_such_ffmpeg ");
   EXPECT_EQ(none.code, 1) << none.err;
   EXPECT_NE(none.err.find("no 'no_such_ffmpeg' on PATH"), std::string::npos) << none.err;
 }

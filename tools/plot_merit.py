@@ -28,7 +28,7 @@ ITERATION, MERIT = 0, 2  # columns of a history row: iteration, wall_ms, merit, 
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("dir", help="bench output directory holding results.jsonl")
-    p.add_argument("--scene", type=int, default=10)
+    p.add_argument("--scene", default="10", help="a shipped scene id, or a scene file's name (bench --scene-files)")
     p.add_argument("--object", default="035_power_drill")
     p.add_argument("--method", default="switchopt")
     p.add_argument("--quantiles", type=float, nargs=2, default=(0.1, 0.9), metavar=("LOW", "HIGH"))
@@ -52,7 +52,8 @@ def read_trials(path, scene, obj, method):
                 r = json.loads(line)
             except json.JSONDecodeError:
                 continue
-            if (r.get("scene") == scene and r.get("method") == method and not r.get("error")
+            label = str(r.get("scene")) if r.get("scene", -1) >= 0 else r.get("scene_file", "")
+            if (label == scene and r.get("method") == method and not r.get("error")
                     and r.get("history")):
                 trials.setdefault(r["seed"], r)  # the first line of a key wins, as in `switchopt report`
     return trials
