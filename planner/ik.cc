@@ -40,11 +40,6 @@ Vector6 WeightedError(const Pose& T, const Pose& target, double w) {
   return e;
 }
 
-std::string GeomName(const mjModel* m, int g) {
-  const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-  return name ? name : "geom " + std::to_string(g);
-}
-
 }  // namespace
 
 std::string IkOptions::Validate() const {

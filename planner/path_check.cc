@@ -37,8 +37,8 @@ PathCheck CheckPath(TrajectoryEvaluator& evaluator, const Trajectory& x, const P
         if (first_t < 0) first_t = t;
         if (p.distance_m < deepest) deepest = p.distance_m, deepest_t = t;
         if (out.collision_free)
-          out.first_collision = std::string(mj_id2name(world.model(), mjOBJ_GEOM, p.geom_a)) + "|" +
-                                mj_id2name(world.model(), mjOBJ_GEOM, p.geom_b) + " at segment " + std::to_string(i);
+          out.first_collision = GeomName(world.model(), p.geom_a) + "|" + GeomName(world.model(), p.geom_b) +
+                                " at segment " + std::to_string(i);
         out.collision_free = false;
       }
     }

@@ -78,9 +78,8 @@ Solid FromGeom(const mjModel* m, const mjData* d, int g) {
       s.type = SolidType::kHalfSpace;
       return s;  // unbounded
     default: {
-      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
       throw std::runtime_error("grasp generation supports box, cylinder, capsule, sphere and plane scene geoms; geom '" +
-                               std::string(name ? name : std::to_string(g)) + "' is another type");
+                               GeomName(m, g) + "' is another type");
     }
   }
   s.bound_radius = s.type == SolidType::kCapsule ? s.half.x() + s.half.z()

@@ -171,8 +171,7 @@ class GraspRun {
         continue;
       char when[64];
       std::snprintf(when, sizeof(when), " at t=%.2fs (%s)", d->time, phase);
-      collisions_.push_back(std::string(mj_id2name(m, mjOBJ_GEOM, con.geom1)) + "|" +
-                            mj_id2name(m, mjOBJ_GEOM, con.geom2) + when);
+      collisions_.push_back(GeomName(m, con.geom1) + "|" + GeomName(m, con.geom2) + when);
     }
   }
 

@@ -124,11 +124,14 @@ class SceneChecker {
     Fail(mjOBJ_BODY, table, "the table needs a box geom (its top defines the table height)");
   }
 
-  // The table is the one static body; anything else on it must be movable, or grasping it would be
-  // planned toward a body physics cannot lift.
+  // A top-level body without joints is a static fixture (a wall, a shelf); one with joints is meant to
+  // move, and the planner, the executor and the grasp generator only know free bodies.
   void CheckTopLevelBody(int b) const {
-    if (IsObject(b) || BodyName(b) == "table") return;
-    Fail(mjOBJ_BODY, b, "a scene object needs a free joint (<freejoint/>); only the body 'table' may be static");
+    if (IsObject(b) || m_->body_jntnum[b] == 0) return;
+    static const char* const kTypes[] = {"free", "ball", "slide", "hinge"};
+    const int type = m_->jnt_type[m_->body_jntadr[b]];
+    Fail(mjOBJ_BODY, b, std::string("a scene object needs a free joint (<freejoint/>), not a ") +
+                            (type >= 0 && type < 4 ? kTypes[type] : "other") + " joint; a body without joints is a static fixture");
   }
 
   std::string BodyName(int b) const {
@@ -142,15 +145,16 @@ class SceneChecker {
   }
 
   // "<top-level body>/<part>": collision reports (first_collision, the execution's collisions) name geoms,
-  // and the name must say whose part it is.
+  // and a name must say whose part it is. Unnamed geoms are reported as "geom <id>".
   void CheckGeomName(int g) const {
     const char* raw = mj_id2name(m_, mjOBJ_GEOM, g);
     const std::string name = raw ? raw : "";
     const int top = TopLevelBody(m_->geom_bodyid[g]);
     if (top == 0) {
       if (name == "floor") return;  // the robot model's own floor (sim/mjcf_builder)
-      Fail(mjOBJ_GEOM, g, "scene geoms belong to the table or an object body, not to <worldbody> itself");
+      Fail(mjOBJ_GEOM, g, "scene geoms belong to the table, a fixture or an object body, not to <worldbody> itself");
     }
+    if (name.empty()) return;
     const std::string body = BodyName(top);
     if (name.size() <= body.size() + 1 || name.compare(0, body.size() + 1, body + "/") != 0)
       Fail(mjOBJ_GEOM, g, "a geom of body '" + body + "' must be named '" + body + "/<part>'");

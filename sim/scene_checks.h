@@ -22,8 +22,9 @@ void CheckSceneText(const std::string& xml, const std::string& scene_path);
 // Throws InputError("scene '<path>': <element> '<name>': <reason>") for the first violation. `d` holds
 // mj_kinematics of `m` at qpos0; `is_robot_geom` marks the robot's geoms and `robot_root` is the robot's
 // root body (both are the URDF's concern). Besides the numbers above, the conventions of scenes/README.md:
-// a body "table" with a box geom; every other top-level body is a movable object with a free joint; every
-// scene geom is named "<top-level body>/<part>" (collision reports name geoms by it).
+// a body "table" with a box geom; a top-level body with joints is a movable object and needs a free joint
+// (one without joints is a static fixture, like the table); every named scene geom is
+// "<top-level body>/<part>" (collision reports name geoms by it); no scene geom hangs in <worldbody> itself.
 void CheckSceneModel(const mjModel* m, const mjData* d, const std::vector<bool>& is_robot_geom, int robot_root,
                      const std::string& scene_path);
 

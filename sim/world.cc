@@ -54,6 +54,11 @@ std::string JoinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
+std::string GeomName(const mjModel* m, int geom) {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+  return name ? name : "geom " + std::to_string(geom);
+}
+
 std::vector<int> AvailableScenes() {
   std::vector<int> ids;
   const std::filesystem::path dir = DataDirectory() + "/scenes";
@@ -234,8 +239,12 @@ mjModel* World::NewPhysicsModel() const {
 std::string World::scene_file_name() const { return std::filesystem::path(scene_path_).filename().string(); }
 
 int World::ObjectBody(const std::string& object_name) const {
-  if (std::find(object_names_.begin(), object_names_.end(), object_name) == object_names_.end())
-    throw std::invalid_argument("unknown object '" + object_name + "' (scene has: " + JoinNames(object_names_) + ")");
+  if (std::find(object_names_.begin(), object_names_.end(), object_name) == object_names_.end()) {
+    const bool fixture = mj_name2id(model_, mjOBJ_BODY, object_name.c_str()) >= 0;
+    throw std::invalid_argument("unknown object '" + object_name + "'" +
+                                (fixture ? ": body '" + object_name + "' has no <freejoint/>, so it is a static fixture, not an object" : "") +
+                                " (scene has: " + JoinNames(object_names_) + ")");
+  }
   return mj_name2id(model_, mjOBJ_BODY, object_name.c_str());
 }
 

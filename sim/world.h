@@ -25,6 +25,10 @@ struct MjDataDeleter {
 };
 using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
+// A geom's name for messages: its name, or "geom <id>" for an unnamed one (scene files may leave geoms
+// unnamed; collision reports must still say something).
+std::string GeomName(const mjModel* m, int geom);
+
 // The scene files shipped in scenes/ ("scene_<id>.xml"), ascending by id.
 std::vector<int> AvailableScenes();
 // Path of a shipped scene; throws std::invalid_argument listing the known ids for an unknown one.

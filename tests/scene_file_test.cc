@@ -142,7 +142,8 @@ TEST_F(SceneFileTest, BenchSweepsAFolderOfSceneFilesAndRefusesOtherFiles) {
 TEST_F(SceneFileTest, MalformedSceneFilesAreOneLineNamingTheElement) {
   const std::vector<std::tuple<std::string, std::string, std::string, std::vector<std::string>>> cases = {
       {"no_table.xml", "body name=\"table\"", "body name=\"desk\"", {"no body named 'table'"}},
-      {"no_free_joint.xml", "<freejoint name=\"my_box\"/>", "", {"body 'my_box'", "free joint"}},
+      {"hinge_joint.xml", "<freejoint name=\"my_box\"/>", "<joint name=\"my_box\" type=\"hinge\"/>",
+       {"body 'my_box'", "needs a free joint", "not a hinge joint"}},
       {"bad_geom_name.xml", "name=\"my_box/body\"", "name=\"box_body\"", {"geom 'box_body'", "'my_box/<part>'"}},
       {"out_of_bounds.xml", "pos=\"0.55 0.12 0.80\"", "pos=\"5.5 0.12 0.80\"", {"my_box", "outside the table-top workspace"}},
       {"not_finite.xml", "pos=\"0.55 0.12 0.80\"", "pos=\"nan 0.12 0.80\"", {"<body name='my_box'>", "'pos'", "nan"}},
@@ -155,7 +156,11 @@ TEST_F(SceneFileTest, MalformedSceneFilesAreOneLineNamingTheElement) {
     ExpectRefused("scenes --scene-file " + path, all);
   }
   // The same refusals from trial and bench, before any trial runs.
-  ExpectRefused("trial --scene-file " + dir_ + "/no_free_joint.xml --object my_box --out " + dir_ + "/t", {"free joint"});
+  ExpectRefused("trial --scene-file " + dir_ + "/hinge_joint.xml --object my_box --out " + dir_ + "/t", {"free joint"});
+  // Without any joint the body is a static fixture (allowed, like a wall); planning toward it is refused.
+  const std::string fixture = BrokenScene("fixture.xml", "<freejoint name=\"my_box\"/>", "");
+  ExpectRefused("trial --scene-file " + fixture + " --object my_box --out " + dir_ + "/t",
+                {"body 'my_box' has no <freejoint/>", "static fixture"});
   ExpectRefused("bench --scene-files " + scene() + "," + dir_ + "/bad_geom_name.xml --out " + dir_ + "/b", {"geom 'box_body'"});
   ExpectRefused("trial --scene-file " + dir_ + "/missing.xml --out " + dir_ + "/t", {"cannot read scene file", "missing.xml"});
   ExpectRefused("trial --scene 10 --scene-file " + scene() + " --out " + dir_ + "/t", {"--scene and --scene-file"});

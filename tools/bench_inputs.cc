@@ -104,6 +104,11 @@ bool BenchInputs::HasGrasps(const std::string& object) const {
   return true;
 }
 
+std::string BenchInputs::WhyNoGrasps(const std::string& object) const {
+  if (!grasp_file.empty()) return "--grasp-file '" + grasp_file + "' holds " + grasp_file_object;
+  return "no " + GraspFileFor(object);
+}
+
 std::string BenchInputs::GraspFileFor(const std::string& object) const {
   if (!grasp_file.empty()) return grasp_file;
   return grasp_dir.empty() ? "" : grasp_dir + "/" + object + ".json";

@@ -32,6 +32,8 @@ struct BenchInputs {
   std::string ScenePath(const std::string& label) const;
   // Whether the grasp files give `object` its grasps (always true without grasp files: they are generated).
   bool HasGrasps(const std::string& object) const;
+  // Why HasGrasps(object) is false, for messages.
+  std::string WhyNoGrasps(const std::string& object) const;
   // The grasp file of `object`'s trials, "" when generated.
   std::string GraspFileFor(const std::string& object) const;
   // "scene_files a.xml fnv1a64:.. b.xml ..; grasp_files x.json fnv1a64:.." ("" without files).

@@ -77,9 +77,7 @@ std::vector<std::vector<std::string>> ResolveObjects(const std::vector<std::stri
                                                      const std::vector<std::string>& requested) {
   const bool all = requested == std::vector<std::string>{"all"};
   for (const std::string& o : all ? std::vector<std::string>{} : requested)
-    if (!inputs.HasGrasps(o))
-      throw UsageError("--objects: '" + o + "' has no grasp file (" + (inputs.grasp_file.empty()
-          ? "no " + inputs.GraspFileFor(o) : "--grasp-file '" + inputs.grasp_file + "' holds " + inputs.grasp_file_object) + ")");
+    if (!inputs.HasGrasps(o)) throw UsageError("--objects: '" + o + "' has no grasp file (" + inputs.WhyNoGrasps(o) + ")");
   std::vector<std::vector<std::string>> out;
   std::set<std::string> found;
   for (const std::string& scene : scenes) {
