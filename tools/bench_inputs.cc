@@ -80,7 +80,9 @@ BenchInputs ReadBenchInputs(Flags& flags, bool one) {
 
 void BenchInputs::SelectScene(const std::string& label, TrialOptions* o) const {
   if (IsSceneId(label)) {
-    o->scene = std::stoi(label);
+    const long id = ParseInt(label, "scene id");  // too large: UsageError, like any malformed number
+    if (id > (1L << 30)) throw UsageError("scene id " + label + " is out of range");
+    o->scene = static_cast<int>(id);
     o->scene_file.clear();
     switchopt::ScenePath(o->scene);  // unknown id: std::invalid_argument
     return;
