@@ -30,11 +30,17 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
 // sample of every colliding segment (in solver.evaluator()) and optimize on from rec.best() on its target,
 // judging the best on the repaired problem. Returns the number of rounds used.
 int RepairPath(const TrialOptions& options, TrialRecorder& rec, SqpSolver& solver);
-// The grasp set a trial plans toward (options.grasps candidates, options.grasp_seed).
+// The grasp set a trial plans toward: options.grasp_file's (planner/grasp_file.h), else options.grasps
+// generated candidates (options.grasp_seed).
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
 
 // The seeded order of candidate positions a trial considers; depends on (scene, object, seed) only, so
 // every method of a trial starts from the same initial target (the first reachable one).
-std::vector<int> CandidateOrder(int scene, const std::string& object, uint64_t seed, int count);
+std::vector<int> CandidateOrder(uint64_t scene_key, const std::string& object, uint64_t seed, int count);
+// The scene part of that seed: a shipped scene's id, a scene file's content hash (so a renamed copy of a
+// file gives the same trials).
+uint64_t SceneKey(const TrialOptions& options, const World& world);
+// The scene file a trial loads: options.scene_file, else the shipped scene's path.
+std::string TrialScenePath(const TrialOptions& options);
 
 }  // namespace switchopt
