@@ -9,9 +9,12 @@
 //   "close":    finger references ramp to options.close_overtravel_m below the closed stop over
 //               close_duration_s, then settle for close_settle_s. The finger actuators' forcerange is
 //               +-close_force_n, so each finger squeezes with at most close_force_n.
-//   "lift":     the grasping frame moves lift_height_m straight up (world z) at a fixed orientation:
-//               differential IK (damped least squares on torso + arm, Jacobian from Kinematics) from the
-//               final planned configuration, time-parameterized like the approach.
+//   "lift":     the grasping frame moves lift_height_m straight up (world z) at a fixed orientation: the
+//               torso rises first (it is vertical and carries both arms and the head, so no arm-body
+//               distance changes), and differential IK (damped least squares on torso + arm, Jacobian
+//               from Kinematics) takes what its upper limit leaves, with the violated clearances of the
+//               default CollisionMargins (self, environment; the held object excepted) stacked into the
+//               least squares; from the final planned configuration, time-parameterized like the approach.
 //   "hold":     every reference fixed for hold_duration_s.
 //
 // Judgement:
