@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The project's own TIAGo++ (PMB2, wrist-2010, Schunk F/T, PAL gripper), written by
-     tools/make_tiago_urdf.py from published kinematic numbers; no upstream file or mesh.
+     tools/generators/make_tiago_urdf.py from published kinematic numbers; no upstream file or mesh.
      Collision convention: a <collision> named *_capsule with a cylinder is a capsule whose
      segment is the cylinder axis (URDF has no capsule primitive). -->
 <robot name="tiago_dual">

@@ -18,13 +18,3 @@ target_link_libraries(switchopt_render PUBLIC mujoco::mujoco PkgConfig::OSMESA P
 # trial_figures.cc draws Worlds and ExecutionResults (sim/ links no GL, so no libEGL comes in).
 target_link_libraries(switchopt_render PUBLIC switchopt_sim)
 target_compile_features(switchopt_render PUBLIC cxx_std_17)
-
-# Google Benchmark (reports only, never asserts): context setup and 640x480 frame times.
-find_package(benchmark CONFIG QUIET)
-if(benchmark_FOUND AND SWITCHOPT_BENCHMARKS)
-  add_executable(render_bench render_bench.cc)
-  target_link_libraries(render_bench PRIVATE switchopt_render benchmark::benchmark_main)
-  # Execution real-time factor and 640x480 filmstrip frame time on scene 10.
-  add_executable(trial_bench trial_bench.cc)
-  target_link_libraries(trial_bench PRIVATE switchopt_render benchmark::benchmark_main)
-endif()

@@ -33,7 +33,7 @@ switchopt_test(trial_figures_test switchopt_render trial_figures_test.cc)
 # planner/: grasps and IK, the optimizer, SwitchOpt and trials
 switchopt_test(ik_test switchopt_grasp ik_test.cc)
 switchopt_test(sqp_solver_test switchopt_planner sqp_solver_test.cc)
-switchopt_test(linearized_residuals_test switchopt_optimizer linearized_residuals_test.cc)
+switchopt_test(linearized_residuals_test switchopt_trajopt linearized_residuals_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
 switchopt_test(switchopt_loop_test switchopt_planner switchopt_loop_test.cc)
 switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.cc)
@@ -79,6 +79,12 @@ if(SWITCHOPT_BENCHMARKS)
     list(GET parts 1 lib)
     add_executable(${name} bench/${name}.cc)
     target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark_main)
+  endforeach()
+  # Context setup and 640x480 frame times (render_bench); execution real-time factor and filmstrip frame
+  # time on scene 10 (trial_bench).
+  foreach(name render_bench trial_bench)
+    add_executable(${name} bench/${name}.cc)
+    target_link_libraries(${name} PRIVATE switchopt_render benchmark::benchmark_main)
   endforeach()
   # Not a Google Benchmark: a longer fuzz run that prints its tally (tests/bench/fuzz_bench.cc).
   add_executable(fuzz_bench bench/fuzz_bench.cc)

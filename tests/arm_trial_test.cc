@@ -2,7 +2,7 @@
 // reaches keeps the left arm's answer and records both arms' outcomes.
 #include <gtest/gtest.h>
 
-#include "planner/arm_trial.h"
+#include "planner/strategy/arm_trial.h"
 
 namespace switchopt {
 namespace {

@@ -12,11 +12,11 @@
 #include <map>
 #include <sstream>
 
-#include "planner/trial_options.h"
-#include "planner/trial_result_json.h"
-#include "tools/bench_report.h"
-#include "tools/bench_trials.h"
-#include "tools/results_file.h"
+#include "planner/strategy/trial_options.h"
+#include "planner/strategy/trial_result_json.h"
+#include "tools/cli/bench_report.h"
+#include "tools/cli/bench_trials.h"
+#include "tools/cli/results_file.h"
 
 #ifndef SWITCHOPT_BINARY
 #error "SWITCHOPT_BINARY must be defined (path of the switchopt executable)"

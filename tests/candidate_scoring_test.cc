@@ -8,8 +8,8 @@
 #include <limits>
 #include <random>
 
-#include "planner/candidate_evaluator.h"
-#include "planner/seeded_draws.h"
+#include "planner/strategy/candidate_evaluator.h"
+#include "planner/grasp/seeded_draws.h"
 
 namespace switchopt {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "models/input_error.h"
-#include "planner/grasp_import.h"
-#include "planner/pose_math.h"
+#include "planner/grasp/grasp_import.h"
+#include "planner/grasp/pose_math.h"
 
 namespace switchopt {
 namespace {

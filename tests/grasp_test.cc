@@ -11,10 +11,10 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "planner/grasp_generator.h"
-#include "planner/grasp_io.h"
-#include "planner/gripper_model.h"
-#include "planner/pose_math.h"
+#include "planner/grasp/grasp_generator.h"
+#include "planner/grasp/grasp_io.h"
+#include "planner/grasp/gripper_model.h"
+#include "planner/grasp/pose_math.h"
 #include "sim/kinematics.h"
 #include "tests/test_scene.h"
 

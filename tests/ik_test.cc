@@ -5,9 +5,9 @@
 #include <tuple>
 #include <random>
 
-#include "planner/grasp_generator.h"
-#include "planner/ik_cache.h"
-#include "planner/pose_math.h"
+#include "planner/grasp/grasp_generator.h"
+#include "planner/grasp/ik_cache.h"
+#include "planner/grasp/pose_math.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {

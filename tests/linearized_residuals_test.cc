@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "planner/linearized_residuals.h"
+#include "planner/trajopt/linearized_residuals.h"
 
 namespace switchopt {
 namespace {

@@ -5,11 +5,11 @@
 #include <random>
 #include <thread>
 
-#include "planner/clearance_checker.h"
-#include "planner/path_metrics.h"
-#include "planner/path_resample.h"
-#include "planner/transit_planner.h"
-#include "planner/trial.h"
+#include "planner/strategy/clearance_checker.h"
+#include "planner/strategy/path_metrics.h"
+#include "planner/strategy/path_resample.h"
+#include "planner/strategy/transit_planner.h"
+#include "planner/strategy/trial.h"
 #include "sim/executor.h"
 #include "tests/test_scene.h"
 

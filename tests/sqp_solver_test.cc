@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "planner/path_check.h"
-#include "planner/pose_residual.h"
-#include "planner/sqp_solver.h"
-#include "planner/trial.h"
+#include "planner/strategy/path_check.h"
+#include "planner/trajopt/pose_residual.h"
+#include "planner/trajopt/sqp_solver.h"
+#include "planner/strategy/trial.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {

@@ -9,7 +9,7 @@
 #include <functional>
 #include <limits>
 
-#include "planner/switchopt_strategy.h"
+#include "planner/strategy/switchopt_strategy.h"
 
 namespace switchopt {
 namespace {

@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "planner/switchopt_rules.h"
-#include "planner/trial.h"
-#include "planner/trial_result_json.h"
-#include "planner/trajectory.h"
+#include "planner/strategy/switchopt_rules.h"
+#include "planner/strategy/trial.h"
+#include "planner/strategy/trial_result_json.h"
+#include "planner/trajopt/trajectory.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {

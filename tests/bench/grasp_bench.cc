@@ -8,8 +8,8 @@
 #include <map>
 #include <memory>
 
-#include "planner/grasp_generator.h"
-#include "planner/ik_cache.h"
+#include "planner/grasp/grasp_generator.h"
+#include "planner/grasp/ik_cache.h"
 
 namespace switchopt {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "planner/candidate_evaluator.h"
-#include "planner/grasp_generator.h"
-#include "planner/ik_cache.h"
-#include "planner/sqp_solver.h"
-#include "planner/switchopt_rules.h"
-#include "planner/trial.h"
+#include "planner/strategy/candidate_evaluator.h"
+#include "planner/grasp/grasp_generator.h"
+#include "planner/grasp/ik_cache.h"
+#include "planner/trajopt/sqp_solver.h"
+#include "planner/strategy/switchopt_rules.h"
+#include "planner/strategy/trial.h"
 
 namespace switchopt {
 namespace {

@@ -21,8 +21,8 @@
 
 #include "models/input_error.h"
 #include "models/tiago_setup.h"
-#include "planner/grasp_io.h"
-#include "planner/trial_result_json.h"
+#include "planner/grasp/grasp_io.h"
+#include "planner/strategy/trial_result_json.h"
 #include "tests/fuzz/cli_run.h"
 #include "tests/fuzz/mutation.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/seeded_draws.h"
+#include "planner/grasp/seeded_draws.h"
 
 namespace switchopt::fuzz {
 

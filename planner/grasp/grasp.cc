@@ -1,0 +1,13 @@
+#include "planner/grasp/grasp.h"
+
+#include "planner/grasp/pose_math.h"
+
+namespace switchopt {
+
+Pose StandoffPose(const Pose& T_grasp, double standoff_m) { return Compose(T_grasp, Translation(-standoff_m, 0, 0)); }
+
+Pose GraspSet::WorldGrasp(int i) const { return Compose(T_world_object, grasps.at(i).T_object_grasp); }
+
+Pose GraspSet::WorldStandoff(int i) const { return StandoffPose(WorldGrasp(i), standoff_m); }
+
+}  // namespace switchopt

@@ -1,0 +1,47 @@
+// IkCache: the grasp and standoff IK of one trial's grasp candidates, computed on demand and kept.
+//
+// Random IK seeds derive from (trial_seed, the candidate's GraspCandidate::index) only, so a result does
+// not depend on which candidates were asked for before it, nor on Prefetch's threads. Not thread-safe:
+// one trial (one thread) owns the cache; Prefetch parallelises internally and returns when done.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "planner/grasp/grasp.h"
+#include "planner/grasp/ik.h"
+
+namespace switchopt {
+
+class IkCache {
+ public:
+  // Keeps references to `world` and `grasps`: both must outlive the cache. Throws std::invalid_argument
+  // for invalid options or margins, or if the grasp set's object is not in the world.
+  IkCache(const World& world, const GraspSet& grasps, const CollisionMargins& margins, IkOptions options,
+          uint64_t trial_seed);
+  ~IkCache();
+
+  // IK of grasps.grasps[i] (0 <= i < size()); computed on first use. Throws std::out_of_range.
+  const IkSolution& Get(int i);
+  // Computes the missing ones among `indices` with up to `threads` threads (each its own IkSolver).
+  void Prefetch(const std::vector<int>& indices, int threads);
+
+  int computed() const { return computed_; }
+  int size() const { return static_cast<int>(results_.size()); }
+
+ private:
+  IkSolution Compute(IkSolver& solver, int i) const;
+
+  const World& world_;
+  const GraspSet& grasps_;
+  CollisionMargins margins_;
+  IkOptions options_;
+  uint64_t trial_seed_;
+  std::unique_ptr<IkSolver> solver_;  // for Get; Prefetch threads make their own
+  std::vector<std::optional<IkSolution>> results_;
+  int computed_ = 0;
+};
+
+}  // namespace switchopt

@@ -1,0 +1,87 @@
+#include "planner/strategy/transit_planner.h"
+
+#include <chrono>
+#include <limits>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "planner/strategy/ompl_seeded.h"
+#include "planner/strategy/ompl_space.h"
+#include "planner/strategy/trial_options.h"
+
+namespace switchopt {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// The goal the (possibly re-targeted) path ends at: findBetterGoal copies a goal state exactly.
+int NearestGoal(const ob::SpaceInformation& si, const ob::GoalStates& goals, const ob::State* end) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (unsigned i = 0; i < goals.getStateCount(); ++i) {
+    const double d = si.distance(goals.getState(i), end);
+    if (d < best_d) best_d = d, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+std::vector<JointVector> ToJointPath(const og::PathGeometric& path) {
+  std::vector<JointVector> out;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(FromArmState(path.getState(i)));
+  return out;
+}
+
+}  // namespace
+
+TransitPlanner::TransitPlanner(const World& world, const ProblemOptions& problem, const std::string& target_object,
+                               uint64_t seed)
+    : checker_(world, problem, target_object),
+      si_(MakeArmSpaceInformation(world, checker_, MixSeed(seed, HashString("ompl-sampler")))),
+      seed_(seed) {
+  // OMPL logs every solve at INFO on stderr ("Created 6 states"): one line per candidate would drown the
+  // CLI's one-line summaries. Warnings and errors still print. (A process-wide setting: idempotent.)
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+}
+
+TransitPlan TransitPlanner::Plan(const JointVector& start, const std::vector<JointVector>& goals, double plan_time_s,
+                                 double simplify_time_s) {
+  const uint64_t call_seed = MixSeed(seed_, calls_++);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+  ob::ScopedState<> s(si_);
+  ToArmState(start, s.get());
+  pdef->addStartState(s);
+  auto goal_set = std::make_shared<ob::GoalStates>(si_);
+  for (const JointVector& g : goals) {
+    ToArmState(g, s.get());
+    goal_set->addState(s);
+  }
+  pdef->setGoal(goal_set);
+
+  SeededRRTConnect rrt(si_, MixSeed(call_seed, HashString("rrtconnect")));
+  rrt.setProblemDefinition(pdef);
+  rrt.setup();
+  TransitPlan plan;
+  const ob::PlannerStatus status = rrt.solve(ob::timedPlannerTerminationCondition(plan_time_s));
+  plan.status = status.asString();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return plan;
+
+  const og::PathGeometric raw = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  og::PathGeometric path = raw;
+  SeededPathSimplifier simplifier(si_, goal_set, MixSeed(call_seed, HashString("simplifier")));
+  const auto t0 = std::chrono::steady_clock::now();
+  simplifier.simplify(path, ob::timedPlannerTerminationCondition(simplify_time_s));
+  plan.simplify_converged = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < simplify_time_s;
+  plan.solved = true;
+  plan.goal = NearestGoal(*si_, *goal_set, path.getState(path.getStateCount() - 1));
+  plan.path = ToJointPath(path);
+  // The simplifier checks its own edits; this guards the answer against any that slipped through.
+  if (!checker_.PolylineClear(plan.path, ClearancePhase::kTransit)) {
+    plan.goal = NearestGoal(*si_, *goal_set, raw.getState(raw.getStateCount() - 1));
+    plan.path = ToJointPath(raw);
+  }
+  return plan;
+}
+
+}  // namespace switchopt

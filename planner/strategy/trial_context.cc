@@ -1,0 +1,53 @@
+#include "planner/strategy/trial_context.h"
+
+#include <thread>
+
+namespace switchopt {
+
+double TrialRecorder::ElapsedMs() const {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void TrialRecorder::ConsiderCurrent(const SqpSolver& solver) {
+  if (!has_best_ || solver.merit() < best_.terms.merit()) {
+    best_ = Snapshot{solver.trajectory(), solver.target(), solver.terms(), iteration_};
+    has_best_ = true;
+    time_to_best_ms_ = ElapsedMs();
+  }
+}
+
+void TrialRecorder::ResetBest(const SqpSolver& solver) {
+  has_best_ = false;
+  ConsiderCurrent(solver);
+}
+
+void TrialRecorder::OnStep(const StepResult& step, const SqpSolver& solver) {
+  ++iteration_;
+  history_.push_back({iteration_, ElapsedMs(), step.merit, step.cost, step.violation, solver.target().index});
+  ConsiderCurrent(solver);
+}
+
+void TrialRecorder::OnSwitch(int from, int to, const std::string& kind) {
+  switches_.push_back({iteration_, from, to, kind});
+}
+
+GraspTarget TrialContext::Target(int candidate) const {
+  GraspTarget t;
+  t.index = grasps.grasps.at(candidate).index;
+  t.T_world_grasp = grasps.WorldGrasp(candidate);
+  t.T_world_standoff = grasps.WorldStandoff(candidate);
+  t.opening_m = grasps.grasps.at(candidate).opening_m;
+  return t;
+}
+
+Trajectory TrialContext::Seed(int candidate) {
+  const IkSolution& s = ik.Get(candidate);
+  return InterpolateSeed(options.problem, world.start_configuration(), s.q_standoff, s.q_grasp, grasps.grasps[candidate].opening_m);
+}
+
+int TrialContext::threads() const {
+  if (options.threads > 0) return options.threads;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+}  // namespace switchopt

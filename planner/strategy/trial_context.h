@@ -1,0 +1,64 @@
+// TrialContext: what a strategy works with during one trial (the grasp set, the per-trial IK cache, the
+// SQP solver, the RNG), and the recorder that turns its steps into a TrialResult.
+#pragma once
+
+#include <chrono>
+#include <random>
+
+#include "planner/grasp/grasp.h"
+#include "planner/grasp/ik_cache.h"
+#include "planner/trajopt/sqp_solver.h"
+#include "planner/strategy/trial_options.h"
+#include "planner/strategy/trial_result.h"
+
+namespace switchopt {
+
+// Records every SQP step (merit.csv rows), the switches, and the best trajectory of the whole trial.
+class TrialRecorder {
+ public:
+  explicit TrialRecorder(std::chrono::steady_clock::time_point start) : start_(start) {}
+  void OnStep(const StepResult& step, const SqpSolver& solver);
+  void OnSwitch(int from, int to, const std::string& kind);
+  double ElapsedMs() const;
+
+  int iterations() const { return iteration_; }
+  const Snapshot& best() const { return best_; }
+  double time_to_best_ms() const { return time_to_best_ms_; }
+  std::vector<IterationRecord>& history() { return history_; }
+  std::vector<SwitchRecord>& switches() { return switches_; }
+  // Considers the solver's current state as a best candidate (e.g. right after Init).
+  void ConsiderCurrent(const SqpSolver& solver);
+  // Makes the solver's current state the best, whatever its merit (the problem itself changed).
+  void ResetBest(const SqpSolver& solver);
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  int iteration_ = 0;
+  Snapshot best_;
+  bool has_best_ = false;
+  double time_to_best_ms_ = 0;
+  std::vector<IterationRecord> history_;
+  std::vector<SwitchRecord> switches_;
+};
+
+struct TrialContext {
+  const World& world;
+  const GraspSet& grasps;
+  IkCache& ik;
+  SqpSolver& solver;
+  TrialRecorder& recorder;
+  std::mt19937_64& rng;            // the strategy's own stream (exploration draws)
+  const TrialOptions& options;
+  std::vector<int> candidate_order;  // a seeded permutation of all candidates; front = the initial target
+  // Cost accounting of SwitchOpt's candidate evaluation (reported in the result).
+  int candidate_evaluations = 0;     // exact merit evaluations of rebuilt candidates
+  int decision_points = 0;           // iterations at which candidates were scored
+  double candidate_eval_ms = 0;      // wall time spent scoring candidates (IK prefetch included)
+
+  GraspTarget Target(int candidate) const;
+  // The paper's seed: start -> standoff IK -> grasp IK. The candidate must be reachable.
+  Trajectory Seed(int candidate);
+  int threads() const;
+};
+
+}  // namespace switchopt

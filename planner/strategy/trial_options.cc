@@ -1,0 +1,67 @@
+#include "planner/strategy/trial_options.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace switchopt {
+
+const std::vector<std::string>& MethodNames() {
+  static const std::vector<std::string> names = {"single", "multi", "switchopt", "switchopt-noexplore",
+                                                 "switchopt-fullseed", "ompl", "ompl-sequential"};
+  return names;
+}
+
+std::string MethodList() {
+  std::string list;
+  for (const std::string& m : MethodNames()) list += (list.empty() ? "" : ", ") + m;
+  return list;
+}
+
+std::string OmplOptions::Validate() const {
+  for (double t : {goal_set_time_s, candidate_time_s, total_time_s, simplify_time_s})
+    if (!(t > 0 && t <= 3600)) return "OMPL time budgets must be in (0, 3600] s";
+  return "";
+}
+
+std::string SwitchOptOptions::Validate() const {
+  if (!(lambda_sw >= 0 && rho_tail >= 0 && rho_ik >= 0)) return "lambda_sw, rho_tail and rho_ik must be >= 0";
+  if (w_slope < 2) return "w_slope must be >= 2";
+  if (!(epsilon_explore >= 0 && epsilon_explore <= 1)) return "epsilon_explore must be in [0, 1]";
+  if (n_it < 1) return "n_it must be >= 1";
+  if (!(tau_abs >= 0 && tau_rel >= 0)) return "tau_abs and tau_rel must be >= 0";
+  if (horizon_min < 1 || horizon_max < horizon_min) return "horizon range must satisfy 1 <= min <= max";
+  if (!std::isfinite(b_cold_initial) || b_cold_initial > 0) return "b_cold_initial must be finite and <= 0";
+  if (refine_max_steps < 0) return "refine_max_steps must be >= 0";
+  return "";
+}
+
+std::string TrialOptions::Validate() const {
+  if (std::find(MethodNames().begin(), MethodNames().end(), method) == MethodNames().end())
+    return "unknown method '" + method + "' (" + MethodList() + ")";
+  if (arm != "right" && arm != "left" && arm != "both") return "unknown arm '" + arm + "' (right, left, both)";
+  if ((scene == kSceneFromFile) != !scene_file.empty())
+    return "a trial's scene is either a shipped id (scene >= 0) or a file (scene_file with scene = -1)";
+  if (scene < kSceneFromFile) return "scene ids are >= 0";
+  if (grasps < 1 || grasps > 5000) return "grasps must be in [1, 5000]";
+  if (repair_rounds < 0 || repair_rounds > 100) return "repair_rounds must be in [0, 100]";
+  if (threads < 0 || threads > 256) return "threads must be in [0, 256]";
+  if (!(success_merit > 0)) return "success merit threshold must be > 0";
+  for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate(), ompl.Validate()})
+    if (!e.empty()) return e;
+  return "";
+}
+
+uint64_t MixSeed(uint64_t a, uint64_t b) {
+  uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+uint64_t HashString(const std::string& s) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace switchopt

@@ -1,0 +1,58 @@
+// TrialOptions: one trial = (scene, object, method, seed) plus every solver setting, each with one home.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/grasp/grasp_generator.h"
+#include "planner/grasp/ik.h"
+#include "planner/strategy/ompl_options.h"
+#include "planner/trajopt/problem_options.h"
+#include "planner/trajopt/sqp_solver.h"
+#include "planner/strategy/switchopt_options.h"
+
+namespace switchopt {
+
+// The methods of paper §III-C, then the OMPL peers (planner/ompl_strategy.h).
+const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed, ompl, ompl-sequential
+std::string MethodList();                       // the names above, comma-separated (error messages)
+
+// TrialOptions::scene of a trial whose scene is a file (TrialOptions::scene_file), not a shipped id.
+inline constexpr int kSceneFromFile = -1;
+
+struct TrialOptions {
+  int scene = 10;                // a shipped scene id (scenes/scene_<id>.xml), or kSceneFromFile
+  // The user's own MJCF scene (scenes/README.md conventions); "" = the shipped scene `scene`. When set,
+  // `scene` is kSceneFromFile and results name the scene by the file's name and content hash.
+  std::string scene_file;
+  // A grasp-set JSON file (planner/grasp_io.h) for `object`, used instead of generating candidates;
+  // "" = generate. Its poses are taken in the object frame and placed at the scene's object pose.
+  std::string grasp_file;
+  std::string object = "035_power_drill";
+  std::string method = "switchopt";
+  // Arms to plan with: "right", "left" or "both" (each arm runs the method, concurrently when two
+  // threads are free; the better answer is kept: a success before a failure, then the lower best merit).
+  std::string arm = "both";
+  uint64_t seed = 0;
+  int grasps = 300;              // K: candidates per object (paper: 300)
+  uint64_t grasp_seed = 0;       // the grasp set is fixed per object (like the paper's precomputed set)
+  int threads = 0;               // candidate evaluation and IK prefetch; 0 = all cores
+  double success_merit = 0.03;   // paper §III-D
+  // Path repair (a project addition, the same for every method): while the answer's straight segments
+  // collide between the constrained samples, add the first and the deepest colliding configuration of
+  // every colliding segment as constraint samples and optimize on from the answer, at most this many times.
+  int repair_rounds = 10;       // 5 left 3 of 140 SwitchOpt answers colliding that 6-7 rounds cleared
+  ProblemOptions problem;
+  SqpOptions sqp;
+  IkOptions ik;
+  SwitchOptOptions switchopt;
+  OmplOptions ompl;              // --method ompl / ompl-sequential only
+  std::string Validate() const;  // "" if valid, else a one-line reason
+};
+
+// A 64-bit mix of the inputs (splitmix64), for RNG streams that depend only on what they name.
+uint64_t MixSeed(uint64_t a, uint64_t b);
+uint64_t HashString(const std::string& s);
+
+}  // namespace switchopt

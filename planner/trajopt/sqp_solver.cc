@@ -1,0 +1,368 @@
+#include "planner/trajopt/sqp_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "planner/trajopt/linearized_residuals.h"
+
+namespace switchopt {
+namespace {
+
+// SqpOptions::subproblem_line_search's names; false for any other.
+bool LineSearchType(const std::string& name, ceres::LineSearchInterpolationType* type) {
+  if (name == "bisection") *type = ceres::BISECTION;
+  else if (name == "quadratic") *type = ceres::QUADRATIC;
+  else if (name == "cubic") *type = ceres::CUBIC;
+  else return false;
+  return true;
+}
+
+// The Ceres settings of every subproblem solve (fixed per solver).
+ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
+  ceres::Solver::Options opts;
+  opts.minimizer_type = ceres::TRUST_REGION;
+  opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;  // the normal equations are block-tridiagonal
+  opts.max_num_iterations = o.subproblem_iterations;
+  opts.num_threads = 1;
+  opts.logging_type = ceres::SILENT;
+  opts.function_tolerance = 1e-10;
+  opts.gradient_tolerance = 1e-12;
+  opts.parameter_tolerance = 1e-10;
+  LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
+  return opts;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Three significant digits, for the termination messages.
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string SqpOptions::Validate() const {
+  if (!(initial_trust_box > 0 && min_trust_box > 0 && min_trust_box < initial_trust_box &&
+        initial_trust_box <= max_trust_box))
+    return "trust boxes must satisfy 0 < min_trust_box < initial_trust_box <= max_trust_box";
+  if (!(trust_shrink_ratio > 0 && trust_shrink_ratio < 1)) return "trust_shrink_ratio must be in (0, 1)";
+  if (!(trust_expand_ratio >= 1)) return "trust_expand_ratio must be >= 1";
+  if (!(improve_ratio_threshold > 0 && improve_ratio_threshold < 1)) return "improve_ratio_threshold must be in (0, 1)";
+  if (!(min_approx_improve >= 0 && min_approx_improve_frac >= 0)) return "min_approx_improve(_frac) must be >= 0";
+  if (!(initial_penalty > 0 && penalty_increase_ratio > 1 && max_penalty_increases >= 0))
+    return "penalty settings must satisfy initial_penalty > 0, increase ratio > 1, increases >= 0";
+  if (!(constraint_tolerance_m >= 0)) return "constraint_tolerance_m must be >= 0";
+  if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
+  if (ceres::LineSearchInterpolationType t; !LineSearchType(subproblem_line_search, &t))
+    return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
+  if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
+    return "stagnation_window >= 1, stagnation_rel >= 0 and max_steps >= 1 are required";
+  return "";
+}
+
+// One convexification: the Ceres problem over waypoints 1..N-1 at the linearization point x0.
+struct SqpSolver::Subproblem {
+  ceres::Problem problem;
+  Trajectory x0, x;                       // x holds Ceres' parameter blocks
+  std::vector<JointVector> lower, upper;  // joint and finger bounds per waypoint
+};
+
+namespace {
+
+using Block = AffineResidual::Matrix;
+
+Eigen::Matrix<double, kPoseRows, 1> PoseWeights(double w_pos, double w_rot) {
+  Eigen::Matrix<double, kPoseRows, 1> w;
+  w.head<3>().setConstant(std::sqrt(2.0 * w_pos));  // Ceres minimizes 0.5 |r|^2
+  w.tail<9>().setConstant(std::sqrt(2.0 * w_rot));
+  return w;
+}
+
+}  // namespace
+
+bool MeritStagnated(const std::vector<double>& merits, int window, double rel) {
+  if (static_cast<int>(merits.size()) <= window) return false;
+  const double before = *std::min_element(merits.begin(), merits.end() - window);
+  const double now = std::min(before, *std::min_element(merits.end() - window, merits.end()));
+  return before - now < std::max(1e-7, rel * now);
+}
+
+SqpSolver::SqpSolver(const World& world, const ProblemOptions& problem, const SqpOptions& options,
+                     const std::string& target_object)
+    : world_(world), problem_(problem), options_(options), evaluator_(world, problem, target_object) {
+  if (const std::string e = problem.Validate(); !e.empty()) throw std::invalid_argument("problem options: " + e);
+  if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("SQP options: " + e);
+  ceres_options_ = SubproblemSolverOptions(options_);
+}
+
+void SqpSolver::Init(const GraspTarget& target, const Trajectory& x0) {
+  target_ = target;
+  best_ = Snapshot{};
+  best_.terms.cost.goal = INFINITY;
+  Reset(x0);
+}
+
+void SqpSolver::Reset(const Trajectory& x) {
+  if (static_cast<int>(x.size()) != problem_.num_waypoints)
+    throw std::invalid_argument("trajectory has " + std::to_string(x.size()) + " waypoints, expected " +
+                                std::to_string(problem_.num_waypoints));
+  x_ = x;
+  for (int i = 1; i < problem_.num_waypoints; ++i) {  // q_0 is the fixed start: never clamped or moved
+    JointVector lo, hi;
+    WaypointBounds(problem_, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &lo, &hi);
+    for (int k = 0; k < kDof; ++k)
+      if (!std::isfinite(x_[i][k])) throw std::invalid_argument("trajectory contains a non-finite joint value");
+    x_[i] = x_[i].cwiseMax(lo).cwiseMin(hi);
+  }
+  trust_box_ = options_.initial_trust_box;
+  penalty_ = options_.initial_penalty;
+  penalty_increases_ = 0;
+  steps_ = 0;
+  converged_ = false;
+  convergence_message_.clear();
+  terms_ = TimedEvaluate(x_);
+  UpdateBest();
+}
+
+MeritTerms SqpSolver::TimedEvaluate(const Trajectory& x) {
+  const Clock::time_point t0 = Clock::now();
+  MeritTerms t = evaluator_.Evaluate(x, target_);
+  statistics_.evaluate_ms += MsSince(t0);
+  return t;
+}
+
+void SqpSolver::SetTarget(const GraspTarget& target) {
+  target_ = target;
+  const Trajectory x = x_;
+  const int steps = steps_;
+  const double box = trust_box_, penalty = penalty_;
+  const int increases = penalty_increases_;
+  Reset(x);  // moves the fingers onto the new schedule and re-evaluates
+  steps_ = steps;
+  trust_box_ = box;
+  penalty_ = penalty;
+  penalty_increases_ = increases;
+}
+
+void SqpSolver::SetTrajectory(const Trajectory& x) { Reset(x); }
+
+void SqpSolver::UpdateBest() {
+  if (terms_.merit() < best_.terms.merit()) best_ = Snapshot{x_, target_, terms_, steps_};
+}
+
+std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
+  const ProblemOptions& o = problem_;
+  const int n = o.num_waypoints, sw = o.standoff_waypoint();
+  auto sub = std::make_unique<Subproblem>();
+  sub->x0 = x_;
+  sub->x = x_;
+  std::vector<const WaypointState*> s(n);
+  for (int i = 0; i < n; ++i) s[i] = &evaluator_.Waypoint(i, x_[i], /*with_gradients=*/true);
+  for (int i = 1; i < n; ++i) sub->problem.AddParameterBlock(sub->x[i].data(), kDof);
+
+  auto add = [&](Eigen::VectorXd r0, std::vector<Block> blocks, std::vector<int> wps) {
+    std::vector<JointVector> x0;
+    std::vector<double*> params;
+    for (int w : wps) {
+      x0.push_back(sub->x0[w]);
+      params.push_back(sub->x[w].data());
+    }
+    sub->problem.AddResidualBlock(new AffineResidual(std::move(r0), std::move(blocks), std::move(x0)), nullptr, params);
+  };
+  const double sv = std::sqrt(2.0 * o.w_velocity);
+  const Eigen::Matrix<double, kPoseRows, 1> wc_diag = PoseWeights(o.w_cartesian_pos, o.w_cartesian_rot);
+  const auto wc = wc_diag.asDiagonal();
+  // Each waypoint's weighted pose-residual Jacobian serves both Cartesian terms it appears in.
+  std::vector<Block> A(n);
+  for (int i = 1; i < n; ++i) A[i] = wc * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian);
+  const Block I = sv * Block::Identity(kDof, kDof);
+  for (int i = 1; i < n; ++i) {
+    const Eigen::VectorXd r0v = sv * (x_[i] - x_[i - 1]);
+    const Eigen::VectorXd r0c = wc * ComputePoseResidual(s[i]->T_world_grasp, s[i - 1]->T_world_grasp);
+    if (i == 1) {  // q_0 is constant
+      add(r0v, {I}, {1});
+      add(r0c, {A[1]}, {1});
+    } else {
+      add(r0v, {I, Block(-I)}, {i, i - 1});
+      add(r0c, {A[i], Block(-A[i - 1])}, {i, i - 1});
+    }
+  }
+  auto add_pose = [&](int i, const Pose& T_target, double w_pos, double w_rot) {
+    const Eigen::Matrix<double, kPoseRows, 1> w_diag = PoseWeights(w_pos, w_rot);
+    const auto w = w_diag.asDiagonal();
+    add(w * ComputePoseResidual(s[i]->T_world_grasp, T_target), {Block(w * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian))}, {i});
+  };
+  add_pose(n - 1, target_.T_world_grasp, o.w_goal_pos, o.w_goal_rot);
+  add_pose(sw, target_.T_world_standoff, o.w_standoff_pos, o.w_standoff_rot);
+
+  for (int i = 1; i < n; ++i) {
+    for (const ContactPair& p : s[i]->contacts) {
+      sub->problem.AddResidualBlock(
+          new HingeResidual(p.safety_margin_m - p.distance_m, p.gradient, x_[i], std::sqrt(2.0 * penalty_)), nullptr,
+          sub->x[i].data());
+    }
+  }
+  const auto& samples = evaluator_.segment_samples();
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const int i = samples[k].segment;
+    const double t = samples[k].t;
+    const JointVector q = TrajectoryEvaluator::SampleConfiguration(x_, i, t);
+    for (const ContactPair& p : evaluator_.Sample(k, q, /*with_gradients=*/true).contacts) {
+      const double c = p.safety_margin_m - p.distance_m, scale = std::sqrt(2.0 * penalty_);
+      if (i == 0) {  // q_0 is constant: the sample moves with x_1 at rate t
+        sub->problem.AddResidualBlock(new HingeResidual(c, t * p.gradient, x_[1], scale), nullptr, sub->x[1].data());
+      } else {
+        sub->problem.AddResidualBlock(new SegmentHingeResidual(c, p.gradient, t, x_[i], x_[i + 1], scale), nullptr,
+                                      sub->x[i].data(), sub->x[i + 1].data());
+      }
+    }
+  }
+  sub->lower.resize(n);
+  sub->upper.resize(n);
+  for (int i = 1; i < n; ++i)
+    WaypointBounds(o, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &sub->lower[i], &sub->upper[i]);
+  return sub;
+}
+
+double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
+  for (int i = 1; i < problem_.num_waypoints; ++i) {
+    sub->x[i] = sub->x0[i];
+    for (int k = 0; k < kDof; ++k) {
+      sub->problem.SetParameterLowerBound(sub->x[i].data(), k, std::max(sub->lower[i][k], sub->x0[i][k] - trust_box_));
+      sub->problem.SetParameterUpperBound(sub->x[i].data(), k, std::min(sub->upper[i][k], sub->x0[i][k] + trust_box_));
+    }
+  }
+  ceres::Solver::Summary summary;
+  subproblem_failure_.clear();
+  ++statistics_.subproblem_solves;
+  const Clock::time_point t0 = Clock::now();
+  ceres::Solve(ceres_options_, &sub->problem, &summary);
+  statistics_.subproblem_ms += MsSince(t0);
+  *x_new = sub->x;
+  // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
+  // squared linearized hinges).
+  if (summary.termination_type == ceres::FAILURE) {
+    ++statistics_.subproblem_failures;
+    subproblem_failure_ = summary.message.empty() ? "no message" : summary.message;
+    return 0.0;
+  }
+  return summary.initial_cost - summary.final_cost;
+}
+
+void SqpSolver::OnConvexificationConverged(const std::string& why) {
+  const bool violated = terms_.max_violation_m > options_.constraint_tolerance_m;
+  if (violated && penalty_increases_ < options_.max_penalty_increases) {
+    penalty_ *= options_.penalty_increase_ratio;
+    ++penalty_increases_;
+    ++statistics_.penalty_increases;
+    trust_box_ = options_.initial_trust_box;
+    return;
+  }
+  converged_ = true;
+  convergence_message_ =
+      why + "; " +
+      (violated ? "constraints still violated by up to " + Num(terms_.max_violation_m) + " m after " +
+                      std::to_string(penalty_increases_) + " penalty increases"
+                : "constraints met (max violation " + Num(terms_.max_violation_m) + " m <= " +
+                      Num(options_.constraint_tolerance_m) + " m)");
+}
+
+StepResult SqpSolver::Step() {
+  if (converged_) return Result(false, 0);
+  ++steps_;
+  ++statistics_.steps;
+  const Clock::time_point t0 = Clock::now();
+  std::unique_ptr<Subproblem> sub = Linearize();
+  statistics_.linearize_ms += MsSince(t0);
+  const double phi_old = Phi(terms_);
+  for (int solves = 1;; ++solves) {
+    Trajectory x_new;
+    const double approx_improve = SolveSubproblem(sub.get(), &x_new);
+    const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
+    if (approx_improve < min_improve) {
+      // A failed Ceres solve predicts nothing: it ends the convexification like no predicted improvement,
+      // and the message says which it was.
+      OnConvexificationConverged(subproblem_failure_.empty()
+                                     ? "the subproblem predicted an improvement of " + Num(approx_improve) + " < " +
+                                           Num(min_improve)
+                                     : "the Ceres subproblem failed (" + subproblem_failure_ + ")");
+      return Result(false, solves);
+    }
+    const MeritTerms t = TimedEvaluate(x_new);
+    const double exact_improve = phi_old - Phi(t);
+    if (exact_improve > 0 && exact_improve / approx_improve >= options_.improve_ratio_threshold) {
+      ++statistics_.accepted_steps;
+      x_ = std::move(x_new);
+      terms_ = t;
+      trust_box_ = std::min(trust_box_ * options_.trust_expand_ratio, options_.max_trust_box);
+      UpdateBest();
+      return Result(true, solves);
+    }
+    ++statistics_.rejected_steps;
+    trust_box_ *= options_.trust_shrink_ratio;
+    if (trust_box_ < options_.min_trust_box) {
+      OnConvexificationConverged("the trust box shrank below min_trust_box (" + Num(options_.min_trust_box) + ")");
+      return Result(false, solves);
+    }
+  }
+}
+
+StepResult SqpSolver::Result(bool accepted, int subproblems) const {
+  StepResult r;
+  r.step = steps_;
+  r.merit = terms_.merit();
+  r.cost = terms_.cost.total();
+  r.violation = terms_.violation_l2;
+  r.penalized_merit = Phi(terms_);
+  r.accepted = accepted;
+  r.trust_box = trust_box_;
+  r.penalty = penalty_;
+  r.converged = converged_;
+  r.subproblems = subproblems;
+  return r;
+}
+
+SolveSummary SqpSolver::SolveUntilStagnation(const std::function<void(const StepResult&)>& on_step, int max_steps) {
+  if (max_steps < 0) max_steps = options_.max_steps;
+  SolveSummary summary;
+  const SqpStatistics before = statistics_;
+  std::vector<double> best_history;
+  for (;;) {
+    const StepResult r = Step();
+    ++summary.steps;
+    if (on_step) on_step(r);
+    best_history.push_back(best_.terms.merit());
+    if (r.converged) {
+      summary.termination = "converged";
+      summary.message = convergence_message_;
+      break;
+    }
+    if (MeritStagnated(best_history, options_.stagnation_window, options_.stagnation_rel)) {
+      summary.termination = "stagnation";
+      summary.message = "the best merit improved by less than max(1e-7, " + Num(options_.stagnation_rel) +
+                        " x best) over the last " + std::to_string(options_.stagnation_window) + " steps";
+      break;
+    }
+    if (summary.steps >= max_steps) {
+      summary.termination = "max_steps";
+      summary.message = "stopped after " + std::to_string(max_steps) + " steps";
+      break;
+    }
+  }
+  summary.best_merit = best_.terms.merit();
+  summary.statistics = statistics_.Since(before);
+  last_solve_ = summary;
+  return summary;
+}
+
+}  // namespace switchopt

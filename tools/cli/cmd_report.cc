@@ -1,0 +1,97 @@
+// `switchopt report DIR`: Table I from DIR/results.jsonl (DIR/table.md, DIR/table.csv) and the Fig. 2
+// merit plot (tools/cli/plot_merit.py, only if /usr/bin/python3 has matplotlib: the plot is optional, the
+// tables are not, so a plot failure is a warning).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "tools/cli/bench_report.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/results_file.h"
+
+namespace switchopt {
+namespace {
+
+constexpr const char* kPython = "/usr/bin/python3";  // the system interpreter, which has python3-matplotlib
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+int ExitCode(int status) { return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+
+// Runs the plot script; every failure is reported on stderr and otherwise ignored.
+void Plot(const std::string& dir, const std::string& script_args) {
+  // The script is code, not data: it lives in the source tree the binary was built from, whatever
+  // SWITCHOPT_DATA_DIR says.
+  const std::string script = std::string(SWITCHOPT_DATA_DIR) + "/tools/cli/plot_merit.py";
+  if (ExitCode(std::system((std::string(kPython) + " -c 'import matplotlib' > /dev/null 2>&1").c_str())) != 0) {
+    std::fprintf(stderr, "note: no Fig. 2 plot: %s with matplotlib is not available\n", kPython);
+    return;
+  }
+  const int code = ExitCode(std::system((std::string(kPython) + " " + Quote(script) + " " + Quote(dir) + script_args).c_str()));
+  if (code != 0) std::fprintf(stderr, "warning: the Fig. 2 plot failed (%s exit %d); the tables are written\n", script.c_str(), code);
+}
+
+}  // namespace
+
+int RunReport(Flags& flags) {
+  const int min_trials = static_cast<int>(flags.Int("min-trials", 0, 0, 1000000));
+  const bool allow_incomplete = flags.Bool("allow-incomplete");
+  std::string plot_args;
+  for (const char* name : {"plot-scene", "plot-object", "plot-method"})
+    if (const auto v = flags.OptionalString(name)) plot_args += std::string(" --") + (name + 5) + " " + Quote(*v);
+  const bool no_plot = flags.Bool("no-plot");
+  const std::vector<std::string>& positional = flags.positional();
+  flags.Finish();
+  if (positional.size() != 1) throw UsageError("usage: switchopt report DIR [--allow-incomplete] [--min-trials N] [--no-plot]");
+  const std::string dir = positional[0];
+  if (!std::filesystem::exists(ResultsPath(dir))) throw UsageError("no " + ResultsPath(dir));
+
+  const ReportInput input = ReadReportInput(ResultsPath(dir));
+  if (input.trials.empty()) throw std::runtime_error(ResultsPath(dir) + " holds no complete result");
+  if (const std::vector<std::string> missing = MissingKeys(input.trials); !missing.empty() && !allow_incomplete) {
+    std::string examples;
+    for (size_t i = 0; i < missing.size() && i < 5; ++i) examples += (i ? ", " : "") + missing[i];
+    throw std::runtime_error(ResultsPath(dir) + ": the grid is incomplete, " + std::to_string(missing.size()) +
+                             " keys missing (" + examples + (missing.size() > 5 ? ", ..." : "") +
+                             "); no table written (--allow-incomplete to report anyway)");
+  }
+  if (min_trials > 0) {
+    const std::vector<std::string> short_cells = ShortCells(input.trials, min_trials);
+    std::string examples;
+    for (size_t i = 0; i < short_cells.size() && i < 3; ++i) examples += (i ? ", " : "") + short_cells[i];
+    if (!short_cells.empty())
+      throw std::runtime_error(std::to_string(short_cells.size()) + " (scene, object, method) cells have fewer than " +
+                               std::to_string(min_trials) + " trials (" + examples +
+                               (short_cells.size() > 3 ? ", ..." : "") + "); no table written");
+  }
+  if (input.skipped_lines > 0)
+    std::fprintf(stderr, "warning: %s has %d torn or malformed lines, skipped (see table.md)\n", ResultsPath(dir).c_str(),
+                 input.skipped_lines);
+  if (input.tunings.size() > 1)
+    std::fprintf(stderr, "warning: %s mixes %zu tuning flag sets (see table.md)\n", ResultsPath(dir).c_str(), input.tunings.size());
+  if (input.code_versions.size() > 1 || input.data_fingerprints.size() > 1)
+    std::fprintf(stderr, "warning: %s mixes %zu code versions and %zu data fingerprints (see table.md)\n",
+                 ResultsPath(dir).c_str(), input.code_versions.size(), input.data_fingerprints.size());
+  const std::vector<MethodRow> rows = Aggregate(input.trials);
+  WriteText(dir + "/table.md", TableMarkdown(input, rows));
+  WriteText(dir + "/table.csv", TableCsv(rows));
+  std::printf("%zu trials -> %s/table.md, %s/table.csv\n", input.trials.size(), dir.c_str(), dir.c_str());
+  std::fflush(stdout);  // before the script's output
+  if (!no_plot) Plot(dir, plot_args);
+  return 0;
+}
+
+}  // namespace switchopt
