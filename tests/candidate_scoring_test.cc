@@ -9,7 +9,7 @@
 #include <random>
 
 #include "planner/strategy/candidate_evaluator.h"
-#include "planner/grasp/seeded_draws.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "models/input_error.h"
 #include "planner/grasp/grasp_import.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 namespace {

@@ -14,7 +14,7 @@
 #include "planner/grasp/grasp_generator.h"
 #include "planner/grasp/grasp_io.h"
 #include "planner/grasp/gripper_model.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 #include "sim/kinematics.h"
 #include "tests/test_scene.h"
 

@@ -7,7 +7,7 @@
 
 #include "planner/grasp/grasp_generator.h"
 #include "planner/grasp/ik_cache.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {

@@ -1,6 +1,6 @@
 #include "planner/grasp/grasp.h"
 
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "planner/grasp/gripper_model.h"
-#include "planner/grasp/seeded_draws.h"
-#include "planner/grasp/pose_math.h"
+#include "sim/seeded_stream.h"
+#include "models/pose_math.h"
 #include "planner/grasp/scene_solids.h"
 
 namespace switchopt {

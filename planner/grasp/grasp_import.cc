@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "models/input_error.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 namespace {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "models/input_error.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 namespace {

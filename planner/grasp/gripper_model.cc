@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "models/tiago_setup.h"
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 namespace {

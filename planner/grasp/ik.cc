@@ -5,8 +5,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/grasp/pose_math.h"
-#include "planner/grasp/seeded_draws.h"
+#include "models/pose_math.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {
@@ -16,14 +16,6 @@ using ArmJacobian = Eigen::Matrix<double, 6, kArmDof>;
 
 constexpr double kMinDamping = 1e-6;
 constexpr double kMaxDamping = 10.0;
-
-// SplitMix64: decorrelates nearby keys (consecutive candidate indices) into independent RNG seeds.
-uint64_t Mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Weighted 6-D error: [p_target - p; w * rotation vector of R_target R^T] (world frame).
 Vector6 WeightedError(const Pose& T, const Pose& target, double w) {
@@ -182,7 +174,7 @@ std::string IkSolver::CollisionAt(const JointVector& q) {
 
 bool IkSolver::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_grasp, uint64_t seed_key,
                              PoseResult* best, std::string* failure) {
-  std::mt19937_64 rng(Mix(seed_key ^ 0x5bd1e995ULL));
+  std::mt19937_64 rng(SplitMix64(seed_key ^ 0x5bd1e995ULL));
   double best_distance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < options_.standoff_seeds; ++s) {
     JointVector seed = q_grasp;
@@ -214,7 +206,7 @@ IkSolution IkSolver::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_s
     return out;
   }
   const double travel = std::clamp(0.5 * opening_m, lower_[kFingerIndex0], upper_[kFingerIndex0]);
-  std::mt19937_64 rng(Mix(seed_key));
+  std::mt19937_64 rng(SplitMix64(seed_key));
   // The reported failure is the furthest any seed got: standoff > collision at the grasp > no convergence.
   int unconverged = 0;
   std::string grasp_collision, standoff_failure;

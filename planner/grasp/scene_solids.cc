@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "planner/grasp/pose_math.h"
+#include "models/pose_math.h"
 
 namespace switchopt {
 namespace {

@@ -4,6 +4,7 @@
 
 #include "planner/strategy/path_resample.h"
 #include "planner/strategy/transit_planner.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include "planner/grasp/seeded_draws.h"
+#include "sim/seeded_stream.h"
 #include "planner/strategy/switchopt_rules.h"
 
 namespace switchopt {

@@ -9,6 +9,7 @@
 #include "planner/strategy/ompl_seeded.h"
 #include "planner/strategy/ompl_space.h"
 #include "planner/strategy/trial_options.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {

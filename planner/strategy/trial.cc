@@ -6,7 +6,7 @@
 #include "planner/grasp/grasp_file.h"
 #include "planner/strategy/path_check.h"
 #include "planner/strategy/path_metrics.h"
-#include "planner/grasp/seeded_draws.h"
+#include "sim/seeded_stream.h"
 #include "planner/strategy/strategy.h"
 
 namespace switchopt {

@@ -51,8 +51,4 @@ struct TrialOptions {
   std::string Validate() const;  // "" if valid, else a one-line reason
 };
 
-// A 64-bit mix of the inputs (splitmix64), for RNG streams that depend only on what they name.
-uint64_t MixSeed(uint64_t a, uint64_t b);
-uint64_t HashString(const std::string& s);
-
 }  // namespace switchopt

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/grasp/seeded_draws.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt::fuzz {
 

@@ -14,6 +14,7 @@
 #include "sim/world.h"
 #include "tools/cli/code_version.h"
 #include "tools/cli/flags.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {
