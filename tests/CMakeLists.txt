@@ -24,6 +24,7 @@ switchopt_test(collision_query_test switchopt_sim collision_query_test.cc)
 switchopt_test(query_pairs_test switchopt_sim query_pairs_test.cc)
 switchopt_test(primitive_distance_test switchopt_sim primitive_distance_test.cc)
 switchopt_test(executor_test switchopt_sim executor_test.cc)
+switchopt_test(worker_pool_test switchopt_sim worker_pool_test.cc)
 switchopt_test(scenes_test mujoco::mujoco scenes_test.cc)
 
 # render/

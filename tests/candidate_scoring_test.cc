@@ -148,7 +148,8 @@ TEST_F(CandidateScoringTest, BranchAndBoundEqualsBruteForceAndItsBoundIsOne) {
 
     // Brute force: every candidate rebuilt and scored exactly, on its own evaluator.
     TrajectoryEvaluator exact(*world_, problem_, kObject);
-    CandidateEvaluator bounds(*world_, problem_, kObject, 1);
+    WorkerPool serial(1);
+    CandidateEvaluator bounds(*world_, problem_, kObject, serial, 1);
     int argmin = -1;
     double best = std::numeric_limits<double>::infinity();
     for (const CandidateInput& in : inputs) {
@@ -162,7 +163,8 @@ TEST_F(CandidateScoringTest, BranchAndBoundEqualsBruteForceAndItsBoundIsOne) {
     }
 
     for (int threads : {1, 2}) {
-      CandidateEvaluator bb(*world_, problem_, kObject, threads);
+      WorkerPool pool(threads);
+      CandidateEvaluator bb(*world_, problem_, kObject, pool, threads);
       const CandidateScore score = bb.Best(x, inputs, s, std::numeric_limits<double>::infinity());
       ASSERT_TRUE(score.valid);
       EXPECT_EQ(score.candidate, argmin) << "instance " << instance << " threads " << threads;
@@ -175,7 +177,7 @@ TEST_F(CandidateScoringTest, BranchAndBoundEqualsBruteForceAndItsBoundIsOne) {
         if (bb.exact_evaluations() < static_cast<int>(inputs.size())) ++instances_pruned;
       }
       // A cutoff just above the best keeps it; one just below it finds nothing.
-      CandidateEvaluator above(*world_, problem_, kObject, threads), below(*world_, problem_, kObject, threads);
+      CandidateEvaluator above(*world_, problem_, kObject, pool, threads), below(*world_, problem_, kObject, pool, threads);
       const CandidateScore kept = above.Best(x, inputs, s, best * (1 + 1e-9));
       EXPECT_TRUE(kept.valid && kept.candidate == argmin) << "instance " << instance;
       EXPECT_FALSE(below.Best(x, inputs, s, best * (1 - 1e-9)).valid) << "instance " << instance;

@@ -140,7 +140,8 @@ TEST_F(IkTest, CacheResultsDoNotDependOnOrderOrThreads) {
       parallel(*world_, *grasps_, margins, {}, 9), other_seed(*world_, *grasps_, margins, {}, 10);
   std::vector<int> all;
   for (int i = 0; i < forward.size(); ++i) all.push_back(i);
-  parallel.Prefetch(all, 2);
+  WorkerPool pool(2);
+  parallel.Prefetch(all, pool, 2);
   EXPECT_EQ(parallel.computed(), parallel.size());
   for (int i = forward.size() - 1; i >= 0; --i) backward.Get(i);
   EXPECT_EQ(forward.computed(), 0);

@@ -12,6 +12,7 @@
 
 #include "planner/grasp/grasp.h"
 #include "planner/grasp/ik.h"
+#include "sim/worker_pool.h"
 
 namespace switchopt {
 
@@ -25,8 +26,9 @@ class IkCache {
 
   // IK of grasps.grasps[i] (0 <= i < size()); computed on first use. Throws std::out_of_range.
   const IkSolution& Get(int i);
-  // Computes the missing ones among `indices` with up to `threads` threads (each its own IkSolver).
-  void Prefetch(const std::vector<int>& indices, int threads);
+  // Computes the missing ones among `indices` on `pool`, with up to `slots` threads (each its own IkSolver,
+  // kept for the next call).
+  void Prefetch(const std::vector<int>& indices, WorkerPool& pool, int slots);
 
   int computed() const { return computed_; }
   int size() const { return static_cast<int>(results_.size()); }
@@ -39,7 +41,7 @@ class IkCache {
   CollisionMargins margins_;
   IkOptions options_;
   uint64_t trial_seed_;
-  std::unique_ptr<IkSolver> solver_;  // for Get; Prefetch threads make their own
+  std::vector<std::unique_ptr<IkSolver>> solvers_;  // [0]: Get's and Prefetch's caller's; one per slot
   std::vector<std::optional<IkSolution>> results_;
   int computed_ = 0;
 };

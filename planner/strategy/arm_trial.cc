@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <exception>
 #include <optional>
-#include <thread>
 
 namespace switchopt {
 namespace {
@@ -23,11 +22,11 @@ double MsSince(std::chrono::steady_clock::time_point t) {
 }
 
 void RunOneArm(const World& world, const TrialOptions& options, const GraspSet& grasps,
-               std::chrono::steady_clock::time_point trial_start, ArmRun* run) {
+               std::chrono::steady_clock::time_point trial_start, WorkerPool& pool, ArmRun* run) {
   const auto start = std::chrono::steady_clock::now();
   run->offset_ms = std::chrono::duration<double, std::milli>(start - trial_start).count();
   try {
-    run->result = RunTrialOnGrasps(world, options, grasps, start);
+    run->result = RunTrialOnGrasps(world, options, grasps, start, pool);
   } catch (const NoReachableGrasp& e) {
     run->no_grasp = e.what();
   } catch (...) {
@@ -52,10 +51,6 @@ ArmSummary Summary(const ArmRun& run) {
   s.iterations = r.iterations;
   s.termination = r.termination;
   return s;
-}
-
-int TotalThreads(const TrialOptions& o) {
-  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace
@@ -93,19 +88,16 @@ TrialResult RunArmTrial(const TrialWorlds& worlds, const TrialOptions& options) 
   std::vector<ArmRun> runs(arms.size());
   for (size_t i = 0; i < arms.size(); ++i) runs[i].arm = arms[i];
 
-  const int threads = TotalThreads(options);
+  // One pool for the whole trial; with two arms and >= 2 threads the arms run at once, each using half.
+  const int threads = options.ResolvedThreads();
+  WorkerPool pool(threads);
   const bool concurrent = arms.size() > 1 && threads >= 2;
   TrialOptions per_arm = options;
   per_arm.threads = concurrent ? threads / static_cast<int>(arms.size()) : threads;
   const auto start = std::chrono::steady_clock::now();
-  if (concurrent) {
-    std::vector<std::thread> pool;
-    for (ArmRun& run : runs)
-      pool.emplace_back([&, r = &run] { RunOneArm(worlds.Get(r->arm), per_arm, grasps, start, r); });
-    for (std::thread& t : pool) t.join();
-  } else {
-    for (ArmRun& run : runs) RunOneArm(worlds.Get(run.arm), per_arm, grasps, start, &run);
-  }
+  pool.ParallelFor(static_cast<int>(runs.size()), concurrent ? static_cast<int>(runs.size()) : 1, [&](int, int i) {
+    RunOneArm(worlds.Get(runs[i].arm), per_arm, grasps, start, pool, &runs[i]);
+  });
 
   for (const ArmRun& run : runs)
     if (run.failure) std::rethrow_exception(run.failure);

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <thread>
 
 namespace switchopt {
 
 CandidateEvaluator::CandidateEvaluator(const World& world, const ProblemOptions& problem, const std::string& object,
-                                       int threads)
-    : problem_(problem) {
-  for (int t = 0; t < std::max(1, threads); ++t)
+                                       WorkerPool& pool, int slots)
+    : problem_(problem), pool_(pool) {
+  for (int t = 0; t < std::max(1, slots); ++t)
     evaluators_.push_back(std::make_unique<TrajectoryEvaluator>(world, problem, object));
 }
 
@@ -49,20 +48,16 @@ CandidateScore CandidateEvaluator::Best(const Trajectory& x, const std::vector<C
   });
   CandidateScore best;
   double limit = cutoff;
-  // Batches of a few candidates per thread: big enough to amortize thread start-up, small enough that
-  // the bound stops the search soon after the best is found.
-  const size_t threads = evaluators_.size(), batch = 4 * threads;
+  // Batches of a few candidates per slot: big enough to keep every thread busy, small enough that the
+  // bound stops the search soon after the best is found.
+  const size_t slots = evaluators_.size(), batch = 4 * slots;
   for (size_t begin = 0; begin < items.size() && items[begin].bound < limit; begin += batch) {
     const size_t end = std::min(items.size(), begin + batch);
     std::vector<double> m_tail(end - begin);
-    auto work = [&](size_t t) {
-      for (size_t j = begin + t; j < end; j += threads)
-        m_tail[j - begin] = evaluators_[t]->Evaluate(items[j].rebuilt, inputs[items[j].input].target).merit();
-    };
-    std::vector<std::thread> workers;
-    for (size_t t = 1; t < threads && begin + t < end; ++t) workers.emplace_back(work, t);
-    work(0);  // the calling thread is worker 0
-    for (auto& w : workers) w.join();
+    pool_.ParallelFor(static_cast<int>(end - begin), static_cast<int>(slots), [&](int slot, int k) {
+      const Item& it = items[begin + k];
+      m_tail[k] = evaluators_[slot]->Evaluate(it.rebuilt, inputs[it.input].target).merit();
+    });
     exact_evaluations_ += static_cast<int>(end - begin);
     for (size_t j = begin; j < end; ++j) {  // in bound order: ties resolve the same way with any thread count
       const Item& it = items[j];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/trajopt/trajectory_evaluator.h"
+#include "sim/worker_pool.h"
 
 namespace switchopt {
 
@@ -39,7 +40,10 @@ struct CandidateScoring {
 
 class CandidateEvaluator {
  public:
-  CandidateEvaluator(const World& world, const ProblemOptions& problem, const std::string& object, int threads);
+  // Exact merits run on `pool` with up to `slots` threads (one TrajectoryEvaluator each). Keeps a
+  // reference to the pool: it must outlive the evaluator.
+  CandidateEvaluator(const World& world, const ProblemOptions& problem, const std::string& object, WorkerPool& pool,
+                     int slots);
 
   // The best candidate by eq. 12 among `inputs` given the current trajectory x. Candidates whose bound is
   // at least `cutoff` are never evaluated exactly (pass +inf for an exact argmin over all).
@@ -57,7 +61,8 @@ class CandidateEvaluator {
   double TailDeviation(const Trajectory& a, const Trajectory& b, int first_free) const;
 
   ProblemOptions problem_;
-  std::vector<std::unique_ptr<TrajectoryEvaluator>> evaluators_;  // one per thread
+  WorkerPool& pool_;
+  std::vector<std::unique_ptr<TrajectoryEvaluator>> evaluators_;  // one per slot
   int exact_evaluations_ = 0;
 };
 

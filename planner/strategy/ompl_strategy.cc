@@ -38,7 +38,7 @@ void Record(TrialContext& ctx, int candidate, const Trajectory& x) {
 
 // Candidates with a reachable IK and a clear approach, in the seeded order.
 std::vector<int> GoalCandidates(TrialContext& ctx, ClearanceChecker& checker) {
-  ctx.ik.Prefetch(ctx.candidate_order, ctx.threads());
+  ctx.ik.Prefetch(ctx.candidate_order, ctx.pool, ctx.threads());
   std::vector<int> out;
   for (int c : ctx.candidate_order)
     if (ctx.ik.Get(c).reachable && ApproachClear(ctx, checker, c)) out.push_back(c);

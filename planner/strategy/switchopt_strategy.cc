@@ -120,7 +120,7 @@ class SwitchOptRun {
 class TrialSteps : public SwitchOptSteps {
  public:
   explicit TrialSteps(TrialContext& ctx)
-      : ctx_(ctx), candidates_(ctx.world, ctx.options.problem, ctx.options.object, ctx.threads()) {}
+      : ctx_(ctx), candidates_(ctx.world, ctx.options.problem, ctx.options.object, ctx.pool, ctx.threads()) {}
 
   double StartOn(int candidate, const Trajectory& x) override {
     ctx_.solver.Init(ctx_.Target(candidate), x);
@@ -161,7 +161,7 @@ class TrialSteps : public SwitchOptSteps {
     if (!prefetched_) {
       std::vector<int> all(ctx_.grasps.grasps.size());
       std::iota(all.begin(), all.end(), 0);
-      ctx_.ik.Prefetch(all, ctx_.threads());
+      ctx_.ik.Prefetch(all, ctx_.pool, ctx_.threads());
       for (int c : all) {
         const IkSolution& s = ctx_.ik.Get(c);
         if (s.reachable) reachable_.push_back({c, ctx_.Target(c), s.q_standoff, s.q_grasp});

@@ -110,11 +110,12 @@ GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
 
 TrialResult RunTrial(const World& world, const TrialOptions& options) {
   const GraspSet grasps = TrialGraspSet(world, options);
-  return RunTrialOnGrasps(world, options, grasps, std::chrono::steady_clock::now());
+  WorkerPool pool(options.ResolvedThreads());
+  return RunTrialOnGrasps(world, options, grasps, std::chrono::steady_clock::now(), pool);
 }
 
 TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
-                             std::chrono::steady_clock::time_point start) {
+                             std::chrono::steady_clock::time_point start, WorkerPool& pool) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
   // The standoff and grasp configurations are final-approach waypoints: their clearances are IK's.
   IkCache ik(world, grasps, options.problem.margins.FinalApproach(), options.ik, options.seed);
@@ -137,7 +138,7 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
   SqpSolver solver(world, options.problem, options.sqp, options.object);
   TrialRecorder recorder(start);
   std::mt19937_64 rng(MixSeed(options.seed, HashString("strategy")));
-  TrialContext ctx{world, grasps, ik, solver, recorder, rng, options, order};
+  TrialContext ctx{world, grasps, ik, solver, recorder, rng, options, pool, order};
   r.initial_target = grasps.grasps[order.front()].index;
   r.initial_trajectory = ctx.Seed(order.front());
   const std::unique_ptr<Strategy> strategy = MakeStrategy(options.method);

@@ -22,9 +22,10 @@ struct NoReachableGrasp : std::runtime_error {
 // for invalid options or an unknown object, NoReachableGrasp when no candidate passes IK.
 TrialResult RunTrial(const World& world, const TrialOptions& options);
 // The same on a given grasp set, with times measured from `start` (which may lie before the call: the
-// dual-arm trial measures both arms from one start).
+// dual-arm trial measures both arms from one start), its parallel loops on `pool` (at most
+// options.threads of its threads: the dual-arm trial shares one pool between the arms).
 TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, const GraspSet& grasps,
-                             std::chrono::steady_clock::time_point start);
+                             std::chrono::steady_clock::time_point start, WorkerPool& pool);
 // Path repair (TrialOptions::repair_rounds), the same for every method that allows it: while the path of
 // rec.best() collides between the constrained samples, constrain the first and the deepest colliding
 // sample of every colliding segment (in solver.evaluator()) and optimize on from rec.best() on its target,

@@ -1,7 +1,5 @@
 #include "planner/strategy/trial_context.h"
 
-#include <thread>
-
 namespace switchopt {
 
 double TrialRecorder::ElapsedMs() const {
@@ -43,11 +41,6 @@ GraspTarget TrialContext::Target(int candidate) const {
 Trajectory TrialContext::Seed(int candidate) {
   const IkSolution& s = ik.Get(candidate);
   return InterpolateSeed(options.problem, world.start_configuration(), s.q_standoff, s.q_grasp, grasps.grasps[candidate].opening_m);
-}
-
-int TrialContext::threads() const {
-  if (options.threads > 0) return options.threads;
-  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace switchopt

@@ -10,6 +10,7 @@
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/strategy/trial_options.h"
 #include "planner/strategy/trial_result.h"
+#include "sim/worker_pool.h"
 
 namespace switchopt {
 
@@ -49,6 +50,7 @@ struct TrialContext {
   TrialRecorder& recorder;
   std::mt19937_64& rng;            // the strategy's own stream (exploration draws)
   const TrialOptions& options;
+  WorkerPool& pool;                  // the trial's threads (shared by both arms of a RunArmTrial)
   std::vector<int> candidate_order;  // a seeded permutation of all candidates; front = the initial target
   // Cost accounting of SwitchOpt's candidate evaluation (reported in the result).
   int candidate_evaluations = 0;     // exact merit evaluations of rebuilt candidates
@@ -58,7 +60,8 @@ struct TrialContext {
   GraspTarget Target(int candidate) const;
   // The paper's seed: start -> standoff IK -> grasp IK. The candidate must be reachable.
   Trajectory Seed(int candidate);
-  int threads() const;
+  // How many of the pool's threads this trial's loops use at most (options.threads resolved).
+  int threads() const { return options.ResolvedThreads(); }
 };
 
 }  // namespace switchopt

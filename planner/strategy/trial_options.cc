@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace switchopt {
 
@@ -49,6 +50,10 @@ std::string TrialOptions::Validate() const {
   for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate(), ompl.Validate()})
     if (!e.empty()) return e;
   return "";
+}
+
+int TrialOptions::ResolvedThreads() const {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace switchopt

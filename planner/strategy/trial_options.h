@@ -49,6 +49,7 @@ struct TrialOptions {
   SwitchOptOptions switchopt;
   OmplOptions ompl;              // --method ompl / ompl-sequential only
   std::string Validate() const;  // "" if valid, else a one-line reason
+  int ResolvedThreads() const;   // threads, or the hardware's thread count for 0
 };
 
 }  // namespace switchopt

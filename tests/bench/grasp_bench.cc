@@ -44,7 +44,8 @@ void BM_IkPass(benchmark::State& state) {
   int reachable = 0;
   for (auto _ : state) {
     IkCache cache(SceneWorld(), set, CollisionMargins{}, IkOptions{}, 1);
-    cache.Prefetch(all, static_cast<int>(state.range(1)));
+    WorkerPool pool(static_cast<int>(state.range(1)));
+    cache.Prefetch(all, pool, pool.size());
     reachable = 0;
     for (int i : all) reachable += cache.Get(i).reachable;
   }

@@ -71,7 +71,8 @@ void BM_CandidateScoring(benchmark::State& state) {
   scoring.q_ik_current = current.q_grasp;
   const double m = solver.merit();
   const double cutoff = exact_argmin ? INFINITY : m - SwitchThreshold(m, o);
-  CandidateEvaluator evaluator(*world, problem, "004_sugar_box", 1);
+  WorkerPool pool(1);
+  CandidateEvaluator evaluator(*world, problem, "004_sugar_box", pool, 1);
   int evaluations = 0, decisions = 0;
   for (auto _ : state) {
     const int before = evaluator.exact_evaluations();

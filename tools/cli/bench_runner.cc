@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "sim/worker_pool.h"
 #include "tools/cli/trial_outputs.h"
 #include "planner/strategy/trial_result_json.h"
 
@@ -98,27 +99,21 @@ nlohmann::json RunBenchTrial(const TrialWorlds& worlds, const BenchSettings& set
 
 int RunBenchTrials(const std::vector<BenchTrial>& trials, const BenchWorlds& worlds,
                    const BenchSettings& settings, ResultsWriter& writer) {
-  std::atomic<size_t> next{0};
   std::atomic<int> failed{0};
   Progress progress(trials.size());
-  auto work = [&] {
-    for (size_t i; (i = next++) < trials.size();) {
-      const BenchTrial& t = trials[i];
-      const Clock::time_point start = Clock::now();
-      try {
-        const nlohmann::json line = RunBenchTrial(*worlds.at(t.scene), settings, t);
-        writer.Append(line);
-        progress.Done(t, line, SecondsSince(start));
-      } catch (const std::exception& e) {
-        ++failed;
-        progress.Failed(t, e.what());
-      }
+  WorkerPool pool(settings.jobs);  // each trial makes its own pool for its own threads
+  pool.ParallelFor(static_cast<int>(trials.size()), settings.jobs, [&](int, int i) {
+    const BenchTrial& t = trials[i];
+    const Clock::time_point start = Clock::now();
+    try {
+      const nlohmann::json line = RunBenchTrial(*worlds.at(t.scene), settings, t);
+      writer.Append(line);
+      progress.Done(t, line, SecondsSince(start));
+    } catch (const std::exception& e) {
+      ++failed;
+      progress.Failed(t, e.what());
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < settings.jobs; ++j) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   return failed;
 }
 
