@@ -12,45 +12,24 @@
 #include "tools/cli/commands.h"
 #include "tools/cli/folder_lock.h"
 #include "tools/cli/output_dir.h"
+#include "tools/cli/shell_quote.h"
 #include "tools/cli/trial_flags.h"
 
 namespace switchopt {
 namespace {
 
-// The flags that choose trials; all others are tuning flags, forwarded verbatim to listed trials.
+// The flags that choose trials: --one names its trial instead.
 const std::set<std::string>& GridFlags() {
   static const std::set<std::string> names = {"scenes", "objects", "methods", "trials", "seed0", "jobs", "list"};
   return names;
 }
 
-// Input files are not tuning: their paths differ between machines, so their names and hashes are the
-// folder's identity instead (BenchInputs::Identity), and --list forwards them with absolute paths.
-bool IsInputFlag(const std::string& name) {
-  return name == "scene-file" || name == "scene-files" || name == "grasp-file" || name == "grasp-dir";
-}
-
-bool IsBenchFlag(const std::string& name) {
-  return GridFlags().count(name) || IsInputFlag(name) || name == "out" || name == "one" || name == "allow-mixed-code";
-}
-
-std::string ShellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@") ==
-                        std::string::npos)
-    return s;
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// The tuning flags as given ("--name value ...", sorted by name). With `with_threads` false, --threads
-// is left out: it changes speed, not results, so it is not part of the results' fingerprint.
-std::string TuningFlags(const Flags& flags, bool with_threads) {
-  std::string out;
-  for (const auto& [name, value] : flags.given()) {
-    if (IsBenchFlag(name) || (name == "threads" && !with_threads)) continue;
-    out += (out.empty() ? "--" : " --") + name + (value ? " " + ShellQuote(*value) : "");
-  }
-  return out;
+// Bench flags that change the recorded lines, besides the table's (part of the fingerprint). Input files
+// are not tuning: their paths differ between machines, so their names and hashes are the folder's
+// identity instead (BenchInputs::Identity), and --list forwards them with absolute paths.
+const std::set<std::string>& BenchTuningFlags() {
+  static const std::set<std::string> names = {"execute"};
+  return names;
 }
 
 template <typename T>
@@ -180,7 +159,7 @@ int RunBench(Flags& flags) {
       if (GridFlags().count(name)) throw UsageError("--one runs one trial; --" + name + " does not apply");
     settings.inputs = ReadBenchInputs(flags, true);
     flags.Finish();
-    settings.id = CurrentExperiment(TuningFlags(flags, false), settings.inputs.Identity());
+    settings.id = CurrentExperiment(GivenTuningFlags(flags, BenchTuningFlags(), false), settings.inputs.Identity());
     return RunOne(*one, dir, settings, allow_mixed_code);
   }
   settings.inputs = ReadBenchInputs(flags, false);
@@ -192,7 +171,7 @@ int RunBench(Flags& flags) {
   settings.jobs = static_cast<int>(flags.Int("jobs", 1, 1, 256));
   const bool list = flags.Bool("list");
   flags.Finish();
-  settings.id = CurrentExperiment(TuningFlags(flags, false), settings.inputs.Identity());
+  settings.id = CurrentExperiment(GivenTuningFlags(flags, BenchTuningFlags(), false), settings.inputs.Identity());
   // Concurrent trials each on all cores would oversubscribe them; --threads given explicitly wins.
   if (settings.jobs > 1 && !flags.given().count("threads")) settings.base.threads = 1;
 
@@ -201,7 +180,7 @@ int RunBench(Flags& flags) {
   const std::vector<BenchTrial> all = ExpandTrials(grid);
   if (list) {
     // Listed trials run side by side, so they default to one thread each, like --jobs > 1.
-    std::string forwarded = TuningFlags(flags, true);
+    std::string forwarded = GivenTuningFlags(flags, BenchTuningFlags(), true);
     if (!flags.given().count("threads")) forwarded = "--threads 1" + (forwarded.empty() ? "" : " " + forwarded);
     for (const auto& [name, value] : settings.inputs.ForwardedFlags()) forwarded += " --" + name + " " + ShellQuote(value);
     if (allow_mixed_code) forwarded += " --allow-mixed-code";

@@ -34,7 +34,7 @@ const std::map<std::string, Command>& Commands() {
 void PrintUsage(std::FILE* out) {
   std::fprintf(out, "usage: switchopt <command> [flags]\n\ncommands:\n");
   for (const auto& [name, c] : Commands()) std::fprintf(out, "  %-13s %s\n", name.c_str(), c.summary);
-  std::fprintf(out, "\ntuning flags of trial and bench (defaults in parentheses):\n%s", switchopt::TrialTuningFlagsHelp().c_str());
+  std::fprintf(out, "\ntuning flags of trial and bench (defaults in brackets):\n%s", switchopt::TrialTuningFlagsHelp().c_str());
 }
 
 }  // namespace

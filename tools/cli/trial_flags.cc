@@ -1,62 +1,80 @@
 #include "tools/cli/trial_flags.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <variant>
+
+#include "tools/cli/shell_quote.h"
 
 namespace switchopt {
 
+namespace {
+
+// The shortest text that reads back as `v` exactly: "0.002", not "0.0020000000000000001".
+std::string RealText(double v) {
+  char buf[32];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+// Overloads for std::visit over TuningFlag::value.
+template <typename... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <typename... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+bool IsTableFlag(const std::string& name, bool speed_flags) {
+  for (const TuningFlag& t : TuningFlagTable())
+    if (name == t.name) return t.changes_results || speed_flags;
+  return false;
+}
+
+}  // namespace
+
+void ReadTuningFlag(Flags& f, const TuningFlag& flag, TrialOptions* o) {
+  const std::string name = flag.name;
+  std::visit(Overloaded{
+                 [&](const IntField& v) { v.field(*o) = static_cast<int>(f.Int(name, v.field(*o), v.lo, v.hi)); },
+                 [&](const SeedField& v) {
+                   uint64_t& x = v.field(*o);
+                   x = static_cast<uint64_t>(f.Int(name, static_cast<long>(x), v.lo, v.hi));
+                 },
+                 [&](const RealField& v) { v.field(*o) = f.Double(name, v.field(*o), v.lo, v.hi); },
+                 [&](const TextField& v) { v.field(*o) = f.String(name, v.field(*o)); },
+                 [&](const SwitchField& v) { v.field(*o) = f.Int(name, v.field(*o) ? 1 : 0, 0, 1) == 1; },
+             },
+             flag.value);
+}
+
+std::string TuningFlagValue(const TuningFlag& flag, const TrialOptions& options) {
+  TrialOptions& o = const_cast<TrialOptions&>(options);  // the fields are only read here
+  return std::visit(Overloaded{
+                        [&](const IntField& v) { return std::to_string(v.field(o)); },
+                        [&](const SeedField& v) { return std::to_string(v.field(o)); },
+                        [&](const RealField& v) { return RealText(v.field(o)); },
+                        [&](const TextField& v) { return v.field(o); },
+                        [&](const SwitchField& v) { return std::string(v.field(o) ? "1" : "0"); },
+                    },
+                    flag.value);
+}
+
 void ReadTrialTuningFlags(Flags& f, TrialOptions* o) {
-  o->arm = f.String("arm", o->arm);
-  o->grasps = static_cast<int>(f.Int("grasps", o->grasps, 1, 5000));
-  o->grasp_seed = static_cast<uint64_t>(f.Int("grasp-seed", static_cast<long>(o->grasp_seed), 0, 1L << 62));
-  o->threads = static_cast<int>(f.Int("threads", o->threads, 0, 256));
-  o->success_merit = f.Double("success-merit", o->success_merit, 1e-9, 1e9);
-  o->repair_rounds = static_cast<int>(f.Int("repair-rounds", o->repair_rounds, 0, 100));
-  ProblemOptions& p = o->problem;
-  p.num_waypoints = static_cast<int>(f.Int("waypoints", p.num_waypoints, 4, 500));
-  p.standoff_from_end = static_cast<int>(f.Int("standoff-from-end", p.standoff_from_end, 2, 498));
-  p.standoff_m = f.Double("standoff-m", p.standoff_m, 0.0, 0.5);
-  p.w_velocity = f.Double("w-velocity", p.w_velocity, 0.0, 1e6);
-  p.w_cartesian_pos = f.Double("w-cartesian-pos", p.w_cartesian_pos, 0.0, 1e6);
-  p.w_cartesian_rot = f.Double("w-cartesian-rot", p.w_cartesian_rot, 0.0, 1e6);
-  p.w_goal_pos = f.Double("w-goal-pos", p.w_goal_pos, 0.0, 1e6);
-  p.w_goal_rot = f.Double("w-goal-rot", p.w_goal_rot, 0.0, 1e6);
-  p.w_standoff_pos = f.Double("w-standoff-pos", p.w_standoff_pos, 0.0, 1e6);
-  p.w_standoff_rot = f.Double("w-standoff-rot", p.w_standoff_rot, 0.0, 1e6);
-  p.margins.environment_m = f.Double("margin-env", p.margins.environment_m, 0.0, 0.2);
-  p.margins.self_m = f.Double("margin-self", p.margins.self_m, 0.0, 0.2);
-  p.margins.gripper_environment_m = f.Double("margin-gripper-env", p.margins.gripper_environment_m, 0.0, 0.2);
-  p.margins.gripper_final_approach_m =
-      f.Double("margin-gripper-final", p.margins.gripper_final_approach_m, 0.0, 0.2);
-  p.margins.gripper_target_m = f.Double("margin-target", p.margins.gripper_target_m, 0.0, 0.2);
-  p.query_distance_m = f.Double("query-distance", p.query_distance_m, 0.001, 0.3);
-  SqpOptions& s = o->sqp;
-  s.initial_trust_box = f.Double("trust-box", s.initial_trust_box, 1e-6, 10.0);
-  s.initial_penalty = f.Double("penalty", s.initial_penalty, 1e-6, 1e9);
-  s.max_steps = static_cast<int>(f.Int("max-steps", s.max_steps, 1, 100000));
-  s.stagnation_window = static_cast<int>(f.Int("stagnation-window", s.stagnation_window, 1, 10000));
-  s.stagnation_rel = f.Double("stagnation-rel", s.stagnation_rel, 0.0, 1.0);
-  s.subproblem_iterations = static_cast<int>(f.Int("subproblem-iterations", s.subproblem_iterations, 1, 1000));
-  s.subproblem_line_search = f.String("subproblem-line-search", s.subproblem_line_search);
-  SwitchOptOptions& w = o->switchopt;
-  w.lambda_sw = f.Double("lambda-sw", w.lambda_sw, 0.0, 1e6);
-  w.w_slope = static_cast<int>(f.Int("w-slope", w.w_slope, 2, 10000));
-  w.epsilon_explore = f.Double("epsilon-explore", w.epsilon_explore, 0.0, 1.0);
-  w.n_it = static_cast<int>(f.Int("n-it", w.n_it, 1, 100000));
-  w.tau_abs = f.Double("tau-abs", w.tau_abs, 0.0, 1e6);
-  w.tau_rel = f.Double("tau-rel", w.tau_rel, 0.0, 1e6);
-  w.horizon_min = static_cast<int>(f.Int("horizon-min", w.horizon_min, 1, 10000));
-  w.horizon_max = static_cast<int>(f.Int("horizon-max", w.horizon_max, 1, 10000));
-  w.rho_tail = f.Double("rho-tail", w.rho_tail, 0.0, 1e6);
-  w.rho_ik = f.Double("rho-ik", w.rho_ik, 0.0, 1e6);
-  w.b_cold_initial = f.Double("b-cold-initial", w.b_cold_initial, -100.0, 0.0);
-  w.refine_max_steps = static_cast<int>(f.Int("refine-max-steps", w.refine_max_steps, 0, 100000));
-  w.stop_when_settled = f.Int("stop-when-settled", w.stop_when_settled ? 1 : 0, 0, 1) == 1;
-  OmplOptions& m = o->ompl;
-  m.goal_set_time_s = f.Double("ompl-time", m.goal_set_time_s, 1e-3, 3600.0);
-  m.candidate_time_s = f.Double("ompl-candidate-time", m.candidate_time_s, 1e-3, 3600.0);
-  m.total_time_s = f.Double("ompl-total-time", m.total_time_s, 1e-3, 3600.0);
-  m.simplify_time_s = f.Double("ompl-simplify-time", m.simplify_time_s, 1e-3, 3600.0);
+  for (const TuningFlag& flag : TuningFlagTable()) ReadTuningFlag(f, flag, o);
   if (const std::string e = o->Validate(); !e.empty()) throw UsageError(e);
+}
+
+std::string GivenTuningFlags(const Flags& flags, const std::set<std::string>& also, bool speed_flags) {
+  std::string out;
+  for (const auto& [name, value] : flags.given()) {  // a std::map: sorted by name
+    if (!also.count(name) && !IsTableFlag(name, speed_flags)) continue;
+    out += (out.empty() ? "--" : " --") + name + (value ? " " + ShellQuote(*value) : "");
+  }
+  return out;
 }
 
 void ReadSceneFlags(Flags& f, TrialOptions* o, bool required) {
@@ -87,39 +105,18 @@ void ReadGraspFileFlags(Flags& f, TrialOptions* o) {
 }
 
 std::string TrialTuningFlagsHelp() {
-  // Printed from a default-constructed TrialOptions, so the help can never disagree with the code.
-  const TrialOptions o;
-  const ProblemOptions& p = o.problem;
-  const SqpOptions& s = o.sqp;
-  const SwitchOptOptions& w = o.switchopt;
-  const OmplOptions& m = o.ompl;
-  char buf[2560];
-  std::snprintf(buf, sizeof(buf),
-                "  --arm right|left|both (%s)  --grasps K (%d)  --grasp-seed N (%lu)  --threads T (0 = all cores)  --success-merit M (%g)\n"
-                "  --repair-rounds R (%d)\n"
-                "  problem: --waypoints N (%d) --standoff-from-end S (%d) --standoff-m D (%g) --w-velocity (%g)\n"
-                "           --w-cartesian-pos (%g) --w-cartesian-rot (%g) --w-goal-pos (%g) --w-goal-rot (%g)\n"
-                "           --w-standoff-pos (%g) --w-standoff-rot (%g) --margin-env (%g) --margin-self (%g)\n"
-                "           --margin-gripper-env (%g) --margin-gripper-final (%g) --margin-target (%g)\n"
-                "           --query-distance (%g)\n"
-                "  SQP: --trust-box (%g) --penalty (%g) --max-steps (%d) --stagnation-window (%d) --stagnation-rel (%g)\n"
-                "       --subproblem-iterations (%d) --subproblem-line-search bisection|quadratic|cubic (%s)\n"
-                "  SwitchOpt: --lambda-sw (%g) --w-slope (%d) --epsilon-explore (%g) --n-it (%d) --tau-abs (%g)\n"
-                "           --tau-rel (%g) --horizon-min (%d) --horizon-max (%d) --rho-tail (%g) --rho-ik (%g)\n"
-                "           --b-cold-initial (%g) --refine-max-steps (%d) --stop-when-settled 0|1 (%d)\n"
-                "  OMPL: --ompl-time S (%g) --ompl-candidate-time S (%g) --ompl-total-time S (%g)\n"
-                "        --ompl-simplify-time S (%g)\n",
-                o.arm.c_str(), o.grasps, static_cast<unsigned long>(o.grasp_seed), o.success_merit, o.repair_rounds, p.num_waypoints,
-                p.standoff_from_end, p.standoff_m, p.w_velocity, p.w_cartesian_pos, p.w_cartesian_rot, p.w_goal_pos,
-                p.w_goal_rot, p.w_standoff_pos, p.w_standoff_rot, p.margins.environment_m, p.margins.self_m,
-                p.margins.gripper_environment_m, p.margins.gripper_final_approach_m, p.margins.gripper_target_m,
-                p.query_distance_m, s.initial_trust_box,
-                s.initial_penalty, s.max_steps, s.stagnation_window, s.stagnation_rel, s.subproblem_iterations,
-                s.subproblem_line_search.c_str(), w.lambda_sw, w.w_slope,
-                w.epsilon_explore, w.n_it, w.tau_abs, w.tau_rel, w.horizon_min, w.horizon_max, w.rho_tail, w.rho_ik,
-                w.b_cold_initial, w.refine_max_steps, w.stop_when_settled ? 1 : 0, m.goal_set_time_s,
-                m.candidate_time_s, m.total_time_s, m.simplify_time_s);
-  return buf;
+  // Defaults from a default-constructed TrialOptions, so the help can never disagree with the code.
+  const TrialOptions defaults;
+  std::string out, group;
+  char line[512];
+  for (const TuningFlag& flag : TuningFlagTable()) {
+    if (group != flag.group) out += "  " + (group = flag.group) + ":\n";
+    const std::string usage = std::string(flag.name) + " " + flag.metavar;
+    std::snprintf(line, sizeof line, "    --%-34s %s [%s]\n", usage.c_str(), flag.help,
+                  TuningFlagValue(flag, defaults).c_str());
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace switchopt

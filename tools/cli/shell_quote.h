@@ -1,0 +1,12 @@
+// ShellQuote: a word as a POSIX shell reads it back, for the command lines `switchopt bench --list`
+// prints and for the tuning flags a bench folder records.
+#pragma once
+
+#include <string>
+
+namespace switchopt {
+
+// `s` itself when it holds only characters the shell takes literally, else in single quotes.
+std::string ShellQuote(const std::string& s);
+
+}  // namespace switchopt
