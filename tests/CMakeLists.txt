@@ -38,6 +38,7 @@ switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
 switchopt_test(switchopt_loop_test switchopt_planner switchopt_loop_test.cc)
 switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.cc)
 switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
+switchopt_test(trial_result_json_test switchopt_planner trial_result_json_test.cc)
 # Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
 add_executable(grasp_families_test grasp_families_test.cc)
 target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
