@@ -39,6 +39,7 @@ switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
 switchopt_test(switchopt_loop_test switchopt_planner switchopt_loop_test.cc)
 switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.cc)
 switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
+switchopt_test(trial_result_json_test switchopt_planner trial_result_json_test.cc)
 # Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
 add_executable(grasp_families_test grasp_families_test.cc)
 target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
@@ -48,6 +49,7 @@ switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 switchopt_test(grasp_import_test switchopt_grasp grasp_import_test.cc)
 
 # tools/: the command line, bench and report
+switchopt_test(trial_flags_test switchopt_cli trial_flags_test.cc)
 switchopt_cli_test(cli_test "" cli_test.cc)
 switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
 switchopt_cli_test(bad_input_test "" bad_input_test.cc)
