@@ -159,6 +159,22 @@ TEST(BenchReportTest, AggregatesLikeTableOneByHand) {
   EXPECT_NE(csv.find("\nall,switchopt,4,1,0.03,"), std::string::npos) << csv;
 }
 
+// The "lifted in physics" column counts the executed trials' verdicts (the execution is read back from the
+// results line; one recorded with only its verdict, as older lines may be, counts too).
+TEST(BenchReportTest, ExecutedTrialsFillTheLiftedColumn) {
+  const TempDir temp("lifted");
+  const std::string dir = temp;
+  std::vector<json> lines = {Line(10, "035_power_drill", "switchopt", 0, 0.01, 100, 1000, true),
+                             Line(10, "035_power_drill", "switchopt", 1, 0.02, 300, 3000, true),
+                             Line(10, "035_power_drill", "switchopt", 2, 0.02, 300, 3000, true)};
+  lines[0]["execution"] = {{"success", true}, {"collision", false}, {"object_height_gain_m", 0.1}};
+  lines[1]["execution"] = {{"success", false}};
+  WriteLines(ResultsPath(dir), lines);
+  const MethodRow& all = FindRow(Aggregate(ReadReportInput(ResultsPath(dir)).trials), "all", "switchopt");
+  EXPECT_EQ(all.executed, 2);
+  EXPECT_EQ(all.lifted, 1);
+}
+
 TEST(BenchReportTest, FlagsMismatchedInitialTargetsAndShortCells) {
   std::vector<json> lines = HandMadeLines();
   lines.push_back(Line(10, "035_power_drill", "single", 0, 0.2, 10, 20, false));

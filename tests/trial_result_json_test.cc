@@ -25,8 +25,7 @@ json BaselineResult() {
 }
 
 // The keys written for people and tools but not read back (TrialResult keeps its defaults for them).
-const char* const kWriteOnly[] = {"ik_computed", "decision_points", "candidate_evaluations", "candidate_eval_ms",
-                                  "execution"};
+const char* const kWriteOnly[] = {"ik_computed", "decision_points", "candidate_evaluations", "candidate_eval_ms"};
 
 std::string ReadError(const json& j) {
   try {

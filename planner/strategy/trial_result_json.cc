@@ -136,17 +136,20 @@ template <>
 struct JsonFields<ExecutionSummary> {
   template <typename Self, typename Visitor>
   static void Visit(Self& e, Visitor& visit) {
+    // Read back for the report's "lifted in physics" column; only the verdict is required, the
+    // measurements are optional so that executions recorded before any of them existed still read.
+    constexpr JsonKey kOptional = JsonKey::kOptional;
     visit("success", e.success);
-    visit("collision", e.collision);
-    visit("collisions", e.collisions);
-    visit("max_joint_tracking_error", e.max_joint_tracking_error);
-    visit("max_cartesian_tracking_error_m", e.max_cartesian_tracking_error_m);
-    visit("finger_object_contacts_after_close", e.finger_object_contacts_after_close);
-    visit("object_height_gain_m", e.object_height_gain_m);
-    visit("object_between_fingers", e.object_between_fingers);
-    visit("sim_time_s", e.sim_time_s);
-    visit("wall_time_s", e.wall_time_s);
-    visit("real_time_factor", e.real_time_factor);
+    visit("collision", e.collision, kOptional);
+    visit("collisions", e.collisions, kOptional);
+    visit("max_joint_tracking_error", e.max_joint_tracking_error, kOptional);
+    visit("max_cartesian_tracking_error_m", e.max_cartesian_tracking_error_m, kOptional);
+    visit("finger_object_contacts_after_close", e.finger_object_contacts_after_close, kOptional);
+    visit("object_height_gain_m", e.object_height_gain_m, kOptional);
+    visit("object_between_fingers", e.object_between_fingers, kOptional);
+    visit("sim_time_s", e.sim_time_s, kOptional);
+    visit("wall_time_s", e.wall_time_s, kOptional);
+    visit("real_time_factor", e.real_time_factor, kOptional);
   }
 };
 template <>
@@ -197,7 +200,7 @@ struct JsonFields<TrialResult> {
     visit("grasp_positions_world", r.grasp_positions_world, kOptional);
     visit("arm", r.arm, kOptional);   // before the left arm
     visit("arms", r.arms, kOptional);
-    visit("execution", r.execution, kWriteOnly);  // absent with --no-execute
+    visit("execution", r.execution, kOptional);  // absent with --no-execute
     visit("history", r.history, kOptional);       // written only with_history
   }
 };
