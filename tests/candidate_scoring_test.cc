@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "planner/grasp/grasp.h"
 #include "planner/strategy/candidate_evaluator.h"
 #include "sim/seeded_stream.h"
 
@@ -45,7 +46,7 @@ class CandidateScoringTest : public ::testing::Test {
     t.T_world_grasp = Fk(q);
     t.T_world_grasp.position += Eigen::Vector3d(UniformDraw(rng, -0.02, 0.02), UniformDraw(rng, -0.02, 0.02), 0.0);
     t.T_world_standoff = t.T_world_grasp;
-    t.T_world_standoff.position -= problem_.standoff_m * (t.T_world_grasp.rotation * Eigen::Vector3d::UnitX());
+    t.T_world_standoff.position -= kDefaultStandoffM * (t.T_world_grasp.rotation * Eigen::Vector3d::UnitX());
     t.opening_m = UniformDraw(rng, 0.0, 0.08);
     return t;
   }

@@ -90,13 +90,13 @@ TEST_F(IkTest, UnreachableTargetsFailFast) {
   Pose far = grasps_->WorldGrasp(0);
   far.position += Eigen::Vector3d(2.0, 0, 0);
   EXPECT_TRUE(solver.OutOfReach(far.position));
-  IkSolution s = solver.SolveGrasp(far, StandoffPose(far), 0.05, 1);
+  IkSolution s = solver.SolveGrasp(far, StandoffPose(far, kDefaultStandoffM), 0.05, 1);
   EXPECT_FALSE(s.reachable);
   EXPECT_EQ(s.failure, "out of reach of the arm");  // the reach test answered before any seed ran
   // Within the reach bound but behind the robot's back, pointing at it: only the seeds' effort bounds it.
   const Pose behind = MakePose(Eigen::Vector3d(-0.45, -0.1, 0.5), Eigen::Quaterniond::Identity());
   ASSERT_FALSE(solver.OutOfReach(behind.position));
-  s = solver.SolveGrasp(behind, StandoffPose(behind), 0.05, 2);
+  s = solver.SolveGrasp(behind, StandoffPose(behind, kDefaultStandoffM), 0.05, 2);
   EXPECT_FALSE(s.reachable);
   EXPECT_EQ(s.failure, "no grasp IK solution within tolerances from " + std::to_string(solver.options().seeds) + " seeds");
   const IkSolver::PoseResult from_start = solver.SolvePose(behind, world_->start_configuration());

@@ -34,7 +34,7 @@ class SqpSolverTest : public ::testing::Test {
     kin.SetConfiguration(OfferConfiguration(RightArm()));
     target_.index = 0;
     target_.T_world_grasp = kin.FramePose(world_->FrameSite(RightArm().grasp_frame));
-    target_.T_world_standoff = BackOff(target_.T_world_grasp, problem_.standoff_m);
+    target_.T_world_standoff = BackOff(target_.T_world_grasp, kDefaultStandoffM);
     target_.opening_m = 0.0;
     // Seed: straight joint interpolation start -> goal (the standoff waypoint is wherever it falls).
     JointVector mid = StartConfiguration(RightArm()) + (OfferConfiguration(RightArm()) - StartConfiguration(RightArm())) * 0.8;

@@ -419,7 +419,7 @@ std::string GraspGeneratorOptions::Validate() const {
   if (pool < 1) return "pool must be >= 1";
   if (max_contact_samples < 1) return "max_contact_samples must be >= 1";
   if (rolls < 1) return "rolls must be >= 1";
-  if (!(standoff_m >= 0 && standoff_m <= 0.5)) return "standoff_m must be in [0, 0.5]";
+  if (const std::string e = ValidateStandoff(standoff_m); !e.empty()) return e;
   for (double v : {clearance_m, min_clearance_m, pinch_min_bite_m, max_opening_m, contact_depth_m, contact_depth_tolerance_m, min_height_above_table_m,
                    target_margin_m, obstacle_margin_m, antipodal_tolerance_m, rotation_weight_m_per_rad, ray_spacing_m})
     if (!std::isfinite(v)) return "grasp generator options must be finite";

@@ -61,7 +61,7 @@ struct GraspGeneratorOptions {
   double obstacle_margin_m = 0.0025;    // open gripper vs table and other objects, and the closed gripper at
                                         // the standoff (> CollisionMargins::gripper_final_approach_m)
   double antipodal_tolerance_m = 0.001; // how far the object may reach past the contact points within the pads
-  double standoff_m = 0.10;             // stored in the set; the closed gripper must be clear there
+  double standoff_m = kDefaultStandoffM;  // stored in the set; the closed gripper must be clear there
   double rotation_weight_m_per_rad = 0.05;  // farthest-point metric: metres per radian of rotation
   double ray_spacing_m = 0.0025;        // closing-line spacing over the pad area for curved parts
   // Holding (the lift): friction must carry the weight and gravity's twist about the closing axis.

@@ -93,13 +93,13 @@ GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument(e);
   world.ObjectBody(options.object);  // unknown object: std::invalid_argument naming the scene's objects
   if (!options.grasp_file.empty())
-    return LoadTrialGraspFile(world, options.grasp_file, options.object, options.problem.standoff_m, options.grasps);
+    return LoadTrialGraspFile(world, options.grasp_file, options.object, options.standoff_m, options.grasps);
   GraspGeneratorOptions gen;
   gen.count = options.grasps;
   gen.seed = options.grasp_seed;
   // The grasp set carries the standoff that the costs, the seed IK and the candidates' standoff poses use
   // (GraspSet::WorldStandoff), so --standoff-m drives all of them through it.
-  gen.standoff_m = options.problem.standoff_m;
+  gen.standoff_m = options.standoff_m;
   std::string why_none;
   GraspSet set = GenerateGrasps(world, options.object, gen, &why_none);
   if (set.grasps.empty())

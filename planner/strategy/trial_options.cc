@@ -44,6 +44,7 @@ std::string TrialOptions::Validate() const {
     return "a trial's scene is either a shipped id (scene >= 0) or a file (scene_file with scene = -1)";
   if (scene < kSceneFromFile) return "scene ids are >= 0";
   if (grasps < 1 || grasps > 5000) return "grasps must be in [1, 5000]";
+  if (const std::string e = ValidateStandoff(standoff_m); !e.empty()) return e;
   if (repair_rounds < 0 || repair_rounds > 100) return "repair_rounds must be in [0, 100]";
   if (threads < 0 || threads > 256) return "threads must be in [0, 256]";
   if (!(success_merit > 0)) return "success merit threshold must be > 0";

@@ -36,6 +36,7 @@ struct TrialOptions {
   std::string arm = "both";
   uint64_t seed = 0;
   int grasps = 300;              // K: candidates per object (paper: 300)
+  double standoff_m = kDefaultStandoffM;  // m back along each grasp's approach axis: the standoff waypoint's pose
   uint64_t grasp_seed = 0;       // the grasp set is fixed per object (like the paper's precomputed set)
   int threads = 0;               // candidate evaluation and IK prefetch; 0 = all cores
   double success_merit = 0.03;   // paper §III-D

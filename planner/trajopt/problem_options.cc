@@ -8,7 +8,6 @@ std::string ProblemOptions::Validate() const {
   if (num_waypoints < 4 || num_waypoints > 500) return "num_waypoints must be in [4, 500]";
   if (standoff_from_end < 2 || standoff_from_end > num_waypoints - 2)
     return "standoff_from_end must be in [2, num_waypoints - 2]";
-  if (!(standoff_m >= 0.0 && standoff_m <= 0.5)) return "standoff_m must be in [0, 0.5]";
   for (double w : {w_velocity, w_cartesian_pos, w_cartesian_rot, w_goal_pos, w_goal_rot, w_standoff_pos,
                    w_standoff_rot})
     if (!(w >= 0.0 && std::isfinite(w))) return "cost weights must be finite and >= 0";

@@ -17,7 +17,6 @@ namespace switchopt {
 struct ProblemOptions {
   int num_waypoints = 30;      // N: q_0 .. q_{N-1}; q_0 is the start and fixed
   int standoff_from_end = 6;   // s_min: waypoints from standoff to grasp, standoff included: standoff_wp = N - 6 = 24
-  double standoff_m = 0.10;    // standoff distance along the approach axis (SceneReplica, GTO use 0.10)
 
   double w_velocity = 0.002;     // eq. 3, per rad^2 (m^2 for the torso and fingers)
   double w_cartesian_pos = 0.05; // eq. 4, position part, per m^2

@@ -49,7 +49,7 @@ std::vector<TuningFlag> BuildTable() {
   AddGroup("problem", {
       Int("waypoints", OPTION(problem.num_waypoints), 4, 500, "N", "waypoints N, the fixed start included"),
       Int("standoff-from-end", OPTION(problem.standoff_from_end), 2, 498, "S", "waypoints from the standoff to the grasp, both included"),
-      Real("standoff-m", OPTION(problem.standoff_m), 0.0, 0.5, "D", "standoff distance along the approach axis, m"),
+      Real("standoff-m", OPTION(standoff_m), 0.0, 0.5, "D", "standoff distance along the approach axis, m"),
       Real("w-velocity", OPTION(problem.w_velocity), 0.0, 1e6, "W", "eq. 3 joint velocity weight, per rad^2"),
       Real("w-cartesian-pos", OPTION(problem.w_cartesian_pos), 0.0, 1e6, "W", "eq. 4 Cartesian smoothness weight, position, per m^2"),
       Real("w-cartesian-rot", OPTION(problem.w_cartesian_rot), 0.0, 1e6, "W", "eq. 4 Cartesian smoothness weight, orientation, per rad^2"),
