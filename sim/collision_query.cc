@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "sim/geom_solid.h"
 #include "sim/primitive_distance.h"
 
 namespace switchopt {
@@ -54,18 +55,6 @@ namespace {
 using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 bool IsBoxOrCylinder(int type) { return type == mjGEOM_BOX || type == mjGEOM_CYLINDER; }
-
-// Geom g (a box or cylinder) at the configuration of d.
-ConvexSolid GeomSolid(const mjModel* m, const mjData* d, int g) {
-  ConvexSolid s;
-  s.type = m->geom_type[g] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
-  s.center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
-  s.R = Eigen::Map<const RowMajor3>(d->geom_xmat + 9 * g);
-  const double* size = m->geom_size + 3 * g;
-  s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(size[0], size[1], size[2])
-                                             : Eigen::Vector3d(size[0], size[0], size[1]);
-  return s;
-}
 
 // Whether geoms a and b can be within `margin`: MuJoCo's bounding-sphere early-out, tightened where one
 // geom is a box or cylinder to the distance from the other's center to that solid minus the other's

@@ -6,89 +6,136 @@
 namespace switchopt {
 namespace {
 
+using Type = ConvexSolid::Type;
+
 double SignOf(double v) { return v >= 0.0 ? 1.0 : -1.0; }
+
+// Each shape's signed distance in its own frame (q local); the normal, when asked for, also local.
+// The searches below call these ~50 times per segment with n null, so the normals cost nothing there.
 
 double BoxSignedDistance(const Eigen::Vector3d& q, const Eigen::Vector3d& half, Eigen::Vector3d* n) {
   const Eigen::Vector3d d = q.cwiseAbs() - half;
-  if (d.maxCoeff() > 0.0) {  // outside: distance to the nearest face, edge or corner
+  int k = 0;
+  const double outside = d.maxCoeff(&k);
+  if (outside > 0.0) {  // outside: distance to the nearest face, edge or corner
     const Eigen::Vector3d e = d.cwiseMax(0.0);
     const double dist = e.norm();
-    for (int k = 0; k < 3; ++k) (*n)[k] = SignOf(q[k]) * e[k] / dist;
+    if (n)
+      for (int i = 0; i < 3; ++i) (*n)[i] = SignOf(q[i]) * e[i] / dist;
     return dist;
   }
-  int k = 0;  // inside: the nearest face
-  d.maxCoeff(&k);
-  *n = Eigen::Vector3d::Zero();
-  (*n)[k] = SignOf(q[k]);
-  return d[k];
+  if (n) {  // inside: the nearest face
+    *n = Eigen::Vector3d::Zero();
+    (*n)[k] = SignOf(q[k]);
+  }
+  return outside;
 }
+
+// Without a normal (the segment search: ~50 calls per segment that only compare values) the lengths are
+// the cheaper sqrt of a sum of squares; with one (a contact's reported distance and direction) std::hypot,
+// which the optimizer's contacts have always been computed with. The two differ by at most an ulp, but an
+// ulp in a contact changes the planned trajectory's last bits, so each stays where it was.
+double Length(double x, double y, bool reported) { return reported ? std::hypot(x, y) : std::sqrt(x * x + y * y); }
 
 double CylinderSignedDistance(const Eigen::Vector3d& q, double radius, double half_height, Eigen::Vector3d* n) {
-  const double rho = std::hypot(q.x(), q.y());
-  // On the axis every radial direction is nearest; any one serves.
-  const Eigen::Vector3d radial = rho > 1e-12 ? Eigen::Vector3d(q.x() / rho, q.y() / rho, 0) : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d axial(0, 0, SignOf(q.z()));
+  const double rho = Length(q.x(), q.y(), n != nullptr);
   const double dr = rho - radius, dz = std::abs(q.z()) - half_height;
-  if (dr > 0 && dz > 0) {  // nearest to the rim
-    const double dist = std::hypot(dr, dz);
-    *n = (dr * radial + dz * axial) / dist;
-    return dist;
+  const bool rim = dr > 0 && dz > 0;
+  const double dist = rim ? Length(dr, dz, n != nullptr) : std::max(dr, dz);
+  if (n) {
+    // On the axis every radial direction is nearest; any one serves.
+    const Eigen::Vector3d radial = rho > 1e-12 ? Eigen::Vector3d(q.x() / rho, q.y() / rho, 0) : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d axial(0, 0, SignOf(q.z()));
+    *n = rim ? Eigen::Vector3d((dr * radial + dz * axial) / dist) : dr > dz ? radial : axial;
   }
-  const bool radial_nearest = dr > 0 || (dz <= 0 && dr > dz);
-  *n = radial_nearest ? radial : axial;
-  return radial_nearest ? dr : dz;
+  return dist;
 }
 
-// The same distances without normals, in the solid's frame: what the search along the capsule's axis
-// evaluates ~50 times per pair.
-double LocalSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& q) {
-  if (solid.type == ConvexSolid::Type::kBox) {
-    const Eigen::Vector3d d = q.cwiseAbs() - solid.half;
-    const double outside = d.maxCoeff();
-    return outside > 0.0 ? d.cwiseMax(0.0).norm() : outside;
+// Distance from the ball of `radius` about the origin; on the centre any direction serves as the normal.
+double BallSignedDistance(const Eigen::Vector3d& v, double radius, Eigen::Vector3d* n) {
+  const double len = v.norm();
+  if (n) *n = len > 1e-12 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::UnitX();
+  return len - radius;
+}
+
+// A capsule is the ball swept along its axis: the distance from the nearest axis point.
+double CapsuleSignedDistance(const Eigen::Vector3d& q, double radius, double half_length, Eigen::Vector3d* n) {
+  const Eigen::Vector3d axis_point(0, 0, std::clamp(q.z(), -half_length, half_length));
+  return BallSignedDistance(q - axis_point, radius, n);
+}
+
+double HalfSpaceSignedDistance(const Eigen::Vector3d& q, Eigen::Vector3d* n) {
+  if (n) *n = Eigen::Vector3d::UnitZ();
+  return q.z();
+}
+
+double LocalSignedDistance(const ConvexSolid& s, const Eigen::Vector3d& q, Eigen::Vector3d* n) {
+  switch (s.type) {
+    case Type::kBox:
+      return BoxSignedDistance(q, s.half, n);
+    case Type::kCylinder:
+      return CylinderSignedDistance(q, s.half.x(), s.half.z(), n);
+    case Type::kCapsule:
+      return CapsuleSignedDistance(q, s.half.x(), s.half.z(), n);
+    case Type::kSphere:
+      return BallSignedDistance(q, s.half.x(), n);
+    case Type::kHalfSpace:
+      return HalfSpaceSignedDistance(q, n);
   }
-  const double dr = std::sqrt(q.x() * q.x() + q.y() * q.y()) - solid.half.x(), dz = std::abs(q.z()) - solid.half.z();
-  return dr > 0 && dz > 0 ? std::sqrt(dr * dr + dz * dz) : std::max(dr, dz);
+  return std::numeric_limits<double>::quiet_NaN();  // not reached: every Type is handled above
+}
+
+// The minimum of a convex f over [0, 1] by golden-section search: one new evaluation per step (a ternary
+// search needs two), 45 steps bring the bracket below 1e-9. The ends are candidates too, since the
+// minimum of a monotone f sits there; the bracket's inner points are not (convexity puts the final
+// midpoint at least as low up to the bracket's width). Returns early with the first value <= stop_below.
+template <class F>
+SegmentMinimum MinimizeConvex(const F& f, double stop_below) {
+  SegmentMinimum best{f(0.0), 0.0};
+  if (best.distance_m <= stop_below) return best;
+  if (const double f1 = f(1.0); f1 < best.distance_m) best = {f1, 1.0};
+  if (best.distance_m <= stop_below) return best;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);  // golden ratio - 1
+  double lo = 0.0, hi = 1.0, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 45; ++it) {  // 0.618^45 < 1e-9
+    if (f1 <= stop_below) return {f1, x1};
+    if (f2 <= stop_below) return {f2, x2};
+    if (f1 <= f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = hi - g * (hi - lo), f1 = f(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = lo + g * (hi - lo), f2 = f(x2);
+    }
+  }
+  const double s = 0.5 * (lo + hi);
+  if (const double fs = f(s); fs < best.distance_m) best = {fs, s};
+  return best;
 }
 
 }  // namespace
 
 double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p, Eigen::Vector3d* outward_normal) {
   const Eigen::Vector3d q = solid.R.transpose() * (p - solid.center);
+  if (!outward_normal) return LocalSignedDistance(solid, q, nullptr);
   Eigen::Vector3d n_local;
-  const double dist = solid.type == ConvexSolid::Type::kBox
-                          ? BoxSignedDistance(q, solid.half, &n_local)
-                          : CylinderSignedDistance(q, solid.half.x(), solid.half.z(), &n_local);
+  const double dist = LocalSignedDistance(solid, q, &n_local);
   *outward_normal = solid.R * n_local;
   return dist;
 }
 
-double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p) {
-  return LocalSignedDistance(solid, solid.R.transpose() * (p - solid.center));
+SegmentMinimum SegmentSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                     double stop_below_m) {
+  // The ends go into the solid's frame once; the search then moves along the local segment.
+  const Eigen::Vector3d la = solid.R.transpose() * (a - solid.center), lb = solid.R.transpose() * (b - solid.center);
+  auto f = [&](double s) { return LocalSignedDistance(solid, la + s * (lb - la), nullptr); };
+  if (!((b - a).squaredNorm() > 0.0)) return {f(0.0), 0.0};  // a point
+  return MinimizeConvex(f, stop_below_m);
 }
 
 PrimitiveContact CapsuleSolidContact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
                                      const ConvexSolid& solid) {
-  const Eigen::Vector3d la = solid.R.transpose() * (a - solid.center), lb = solid.R.transpose() * (b - solid.center);
-  auto f = [&](double s) { return LocalSignedDistance(solid, la + s * (lb - la)); };
-  double best_s = 0.0, best = f(0.0);
-  if ((b - a).squaredNorm() > 0.0) {
-    if (const double f1 = f(1.0); f1 < best) best = f1, best_s = 1.0;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);  // golden ratio - 1
-    double lo = 0.0, hi = 1.0, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
-    for (int it = 0; it < 45; ++it) {  // 0.618^45 < 1e-9
-      if (f1 <= f2) {
-        hi = x2, x2 = x1, f2 = f1;
-        x1 = hi - g * (hi - lo), f1 = f(x1);
-      } else {
-        lo = x1, x1 = x2, f1 = f2;
-        x2 = lo + g * (hi - lo), f2 = f(x2);
-      }
-    }
-    const double s = 0.5 * (lo + hi);
-    if (const double fs = f(s); fs < best) best = fs, best_s = s;
-  }
-  const Eigen::Vector3d p = a + best_s * (b - a);
+  const Eigen::Vector3d p = a + SegmentSignedDistance(solid, a, b).s * (b - a);
   Eigen::Vector3d n;
   const double sd = PointSignedDistance(solid, p, &n);
   PrimitiveContact c;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sim/collision_query.h"
+#include "sim/geom_solid.h"
 #include "sim/primitive_distance.h"
 #include "tests/test_scene.h"
 
@@ -119,12 +120,7 @@ TEST(CollisionQueryPrimitives, DeepBoxAndCylinderPairsAreExact) {
     if (std::string(mj_id2name(m, mjOBJ_GEOM, solid)).rfind("block/", 0) != 0 &&
         std::string(mj_id2name(m, mjOBJ_GEOM, solid)).rfind("can/", 0) != 0)
       continue;
-    ConvexSolid s;
-    s.type = m->geom_type[solid] == mjGEOM_BOX ? ConvexSolid::Type::kBox : ConvexSolid::Type::kCylinder;
-    s.center = Eigen::Vector3d(kin.data()->geom_xpos + 3 * solid);
-    s.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(kin.data()->geom_xmat + 9 * solid);
-    const double* size = m->geom_size + 3 * solid;
-    s.half = s.type == ConvexSolid::Type::kBox ? Eigen::Vector3d(size[0], size[1], size[2]) : Eigen::Vector3d(size[0], size[0], size[1]);
+    const ConvexSolid s = GeomSolid(m, kin.data(), solid);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rc(kin.data()->geom_xmat + 9 * p.geom_a);
     const Eigen::Vector3d c(kin.data()->geom_xpos + 3 * p.geom_a), axis = m->geom_size[3 * p.geom_a + 1] * Rc.col(2);
     double reference = 1e9;

@@ -1,7 +1,8 @@
 // Grasp generation, grasp-set files and the `switchopt grasps` command.
 //
-// The geometric checks here are written independently of planner/scene_solids: signed distances to the
-// scene's boxes and cylinders come straight from the MuJoCo model, and surfaces are sampled densely.
+// The geometric checks here are written independently of the generator's sim/primitive_distance: signed
+// distances to the scene's boxes and cylinders come straight from the MuJoCo model, and surfaces are
+// sampled densely.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -10,6 +10,9 @@
 #include "sim/seeded_stream.h"
 #include "models/pose_math.h"
 #include "planner/grasp/scene_solids.h"
+#include "sim/line_interval.h"
+#include "sim/primitive_distance.h"
+#include "sim/prism_extent.h"
 
 namespace switchopt {
 namespace {
@@ -30,7 +33,7 @@ class Rng {
 // A way of closing the fingers on one part: across a box face pair, a diameter, or a short cylinder's axis.
 struct Family {
   enum class Kind { kFaceNormal, kDiameter, kAxial };
-  const Solid* part = nullptr;
+  const ConvexSolid* part = nullptr;
   Kind kind = Kind::kFaceNormal;
   int axis = 2;  // kFaceNormal: the box axis closed across
 };
@@ -45,23 +48,23 @@ struct Candidate {
   double opening_m = 0.0;
 };
 
-std::vector<Family> GraspFamilies(const std::vector<const Solid*>& parts, double max_width_m) {
+std::vector<Family> GraspFamilies(const std::vector<const ConvexSolid*>& parts, double max_width_m) {
   std::vector<Family> out;
-  for (const Solid* p : parts) {
+  for (const ConvexSolid* p : parts) {
     switch (p->type) {
-      case SolidType::kBox:
+      case ConvexSolid::Type::kBox:
         for (int k = 0; k < 3; ++k)
           if (2 * p->half[k] <= max_width_m) out.push_back({p, Family::Kind::kFaceNormal, k});
         break;
-      case SolidType::kCylinder:
+      case ConvexSolid::Type::kCylinder:
         if (2 * p->half.x() <= max_width_m) out.push_back({p, Family::Kind::kDiameter, 2});
         if (2 * p->half.z() <= max_width_m) out.push_back({p, Family::Kind::kAxial, 2});
         break;
-      case SolidType::kCapsule:
-      case SolidType::kSphere:
+      case ConvexSolid::Type::kCapsule:
+      case ConvexSolid::Type::kSphere:
         if (2 * p->half.x() <= max_width_m) out.push_back({p, Family::Kind::kDiameter, 2});
         break;
-      case SolidType::kHalfSpace:
+      case ConvexSolid::Type::kHalfSpace:
         break;
     }
   }
@@ -73,7 +76,7 @@ Eigen::Vector3d UnitAround(const Eigen::Vector3d& u, const Eigen::Vector3d& v, d
 }
 
 Contact SampleContact(const Family& f, Rng& rng) {
-  const Solid& s = *f.part;
+  const ConvexSolid& s = *f.part;
   const Eigen::Vector3d c0 = s.R.col(0), c1 = s.R.col(1), c2 = s.R.col(2);
   Contact out;
   switch (f.kind) {
@@ -86,9 +89,9 @@ Contact SampleContact(const Family& f, Rng& rng) {
       break;
     }
     case Family::Kind::kDiameter:  // m on the axis, so the closing line is a full diameter
-      out.m = s.type == SolidType::kSphere ? s.center : s.center + rng.Uniform(-1, 1) * s.half.z() * c2;
+      out.m = s.type == ConvexSolid::Type::kSphere ? s.center : s.center + rng.Uniform(-1, 1) * s.half.z() * c2;
       out.y = UnitAround(c0, c1, rng.Uniform(0, 2 * kPi));
-      if (s.type == SolidType::kSphere) out.y = UnitAround(out.y, c2, rng.Uniform(0, kPi));
+      if (s.type == ConvexSolid::Type::kSphere) out.y = UnitAround(out.y, c2, rng.Uniform(0, kPi));
       break;
     case Family::Kind::kAxial: {  // m anywhere on the middle disc, closing along the axis
       const double r = s.half.x() * std::sqrt(rng.Uniform(0, 1));
@@ -116,19 +119,19 @@ class GraspFilter {
         target_body_(target_body),
         o_(o),
         table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
-    for (const Solid& s : solids_)
+    for (const SceneSolid& s : solids_)
       if (s.body == target_body_) parts_.push_back(&s);
     MjDataPtr d = world.NewData();
     mj_kinematics(world.model(), d.get());
     centre_of_mass_ = Eigen::Vector3d(d->xipos + 3 * target_body_);
     weight_n_ = world.model()->body_mass[target_body_] * -world.model()->opt.gravity[2];
   }
-  const std::vector<const Solid*>& parts() const { return parts_; }
+  const std::vector<const ConvexSolid*>& parts() const { return parts_; }
   const GripperModel& gripper() const { return gripper_; }
 
   bool Evaluate(const Family& f, const Contact& c, const Eigen::Vector3d& x, Rng& rng, Candidate* out) const {
     double a0, a1;
-    if (!f.part->LineInterval(c.m, c.y, &a0, &a1)) return Reject(Rule::kWidth);
+    if (!LineInterval(*f.part, c.m, c.y, &a0, &a1)) return Reject(Rule::kWidth);
     double width = a1 - a0;
     out->opening_m = Opening(width);
     if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
@@ -187,7 +190,7 @@ class GraspFilter {
   // The preferred window is mid-pad (contact_depth_m +- contact_depth_tolerance_m); when no depth in it is
   // feasible the contact may move toward the pads' ends, up to pinch_min_bite_m inside them: the fingertip
   // pinch of an object too low for mid-pad contact (the fingertips then stop just above the table).
-  bool DepthRange(const Solid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
+  bool DepthRange(const ConvexSolid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
                   const std::vector<Capsule>& capsules, double* lo, double* hi) const {
     if (DepthRangeIn(part, m, R, capsules, o_.contact_depth_m - o_.contact_depth_tolerance_m,
                      o_.contact_depth_m + o_.contact_depth_tolerance_m, lo, hi))
@@ -196,14 +199,14 @@ class GraspFilter {
                         gripper_.pad_x_max() - o_.pinch_min_bite_m, lo, hi);
   }
 
-  bool DepthRangeIn(const Solid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
+  bool DepthRangeIn(const ConvexSolid& part, const Eigen::Vector3d& m, const Eigen::Matrix3d& R,
                     const std::vector<Capsule>& capsules, double window_lo, double window_hi, double* lo,
                     double* hi) const {
     const Eigen::Vector3d x = R.col(0);
     *lo = window_lo;
     *hi = window_hi;
     double b0, b1;
-    if (part.LineInterval(m, -x, &b0, &b1) && b1 > 0) *lo = std::max(*lo, b1 + o_.target_margin_m + gripper_.palm_face_x());
+    if (LineInterval(part, m, -x, &b0, &b1) && b1 > 0) *lo = std::max(*lo, b1 + o_.target_margin_m + gripper_.palm_face_x());
     // Height of a grasp-frame point p at depth xc: m.z + (R (p - xc e_x)).z = z0 - xc x.z, needed >= floor.
     auto above = [&](const Eigen::Vector3d& p, double floor) {
       const double z0 = m.z() + (R * p).z();
@@ -230,7 +233,7 @@ class GraspFilter {
     double reach[2] = {0, 0};       // beyond the contact line, toward the -y and the +y finger
     bool below[2] = {false, false}, above[2] = {false, false};
     const Pose T_grasp_world = Inverse(T);
-    for (const Solid* p : parts_) {
+    for (const ConvexSolid* p : parts_) {
       double y0, y1;
       if (!PrismExtent(*p, T, gripper_.pad_x_min(), gripper_.pad_x_max(), gripper_.pad_z_min(), gripper_.pad_z_max(),
                        o_.ray_spacing_m, &y0, &y1))
@@ -295,9 +298,9 @@ class GraspFilter {
         const double x = gripper_.pad_x_min() + (i + 0.5) * (gripper_.pad_x_max() - gripper_.pad_x_min()) / nx;
         const double z = gripper_.pad_z_min() + (k + 0.5) * (gripper_.pad_z_max() - gripper_.pad_z_min()) / nz;
         const Eigen::Vector3d o = Apply(T, Eigen::Vector3d(x, 0.0, z));
-        for (const Solid* part : parts_) {
+        for (const ConvexSolid* part : parts_) {
           double t0, t1;
-          if (!part->LineInterval(o, y, &t0, &t1)) continue;
+          if (!LineInterval(*part, o, y, &t0, &t1)) continue;
           const double reach = side == 0 ? -t0 : t1;  // how far toward that pad the object extends
           if (reach >= 0.5 * width - o_.antipodal_tolerance_m) {
             out.emplace_back(x, z);
@@ -328,7 +331,7 @@ class GraspFilter {
     const Eigen::Vector3d centre =
         Apply(T, Eigen::Vector3d(gripper_.pad_x_min() + hx, 0, gripper_.pad_z_min() + hz));
     const double radius = Eigen::Vector3d(hx, 0.5 * opening, hz).norm();
-    for (const Solid& s : solids_) {
+    for (const SceneSolid& s : solids_) {
       if (s.body == target_body_ || (s.center - centre).norm() > radius + s.bound_radius) continue;
       double y0, y1;
       if (PrismExtent(s, T, gripper_.pad_x_min(), gripper_.pad_x_max(), gripper_.pad_z_min(), gripper_.pad_z_max(),
@@ -343,10 +346,10 @@ class GraspFilter {
     for (const Capsule& cap : capsules) {
       const Eigen::Vector3d a = Apply(T, cap.a), b = Apply(T, cap.b);
       const double half_len = 0.5 * (b - a).norm();
-      for (const Solid& s : solids_) {
+      for (const SceneSolid& s : solids_) {
         const double need = cap.radius_m + (s.body == target_body_ ? o_.target_margin_m : o_.obstacle_margin_m);
         if ((s.center - 0.5 * (a + b)).norm() > half_len + need + s.bound_radius) continue;
-        if (SegmentDistance(s, a, b, need) < need) return false;
+        if (SegmentSignedDistance(s, a, b, need).distance_m < need) return false;
       }
     }
     return true;
@@ -355,8 +358,8 @@ class GraspFilter {
   mutable std::vector<int> rejected_;  // per Rule
   GripperModel gripper_;
   std::vector<Capsule> closed_;  // fingers closed, as at the standoff
-  std::vector<Solid> solids_;
-  std::vector<const Solid*> parts_;
+  std::vector<SceneSolid> solids_;
+  std::vector<const ConvexSolid*> parts_;
   int target_body_;
   Eigen::Vector3d centre_of_mass_ = Eigen::Vector3d::Zero();  // world frame, resting pose
   double weight_n_ = 0.0;

@@ -30,7 +30,8 @@
 // by farthest-point sampling (from the first accepted) on grasp position plus rotation_weight x rotation
 // angle; indices 0..n-1 follow that order, so any prefix is itself spread out.
 // Collision geometry: the URDF's gripper capsules (planner/gripper_model.h) against the scene's primitives
-// with exact distances (planner/scene_solids.h) -- not MuJoCo, whose cylinder distances are approximate.
+// with exact distances (planner/grasp/scene_solids.h, sim/primitive_distance.h) -- not MuJoCo, whose
+// cylinder distances are approximate.
 // Deterministic for a given (world, object, options); the seed changes the set.
 #pragma once
 
