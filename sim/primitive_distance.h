@@ -24,6 +24,8 @@ namespace switchopt {
 
 // Signed distance from p to the solid's surface (negative inside) and, if outward_normal is not null, the
 // outward unit normal of the nearest surface point (the direction in which the distance grows fastest).
+// A cylinder's distance with the normal may differ from the one without by an ulp (primitive_distance.cc
+// says why).
 double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p,
                            Eigen::Vector3d* outward_normal = nullptr);
 

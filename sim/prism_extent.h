@@ -1,6 +1,7 @@
 // How far a convex solid (sim/convex_solid.h) reaches along one axis of a frame inside a prism around
 // that axis: the grasp filter's question "where does the object touch the pads, and does anything lie
-// between them". Units: metres.
+// between them". Units: metres; the solid in the world frame, the prism and the extent in the frame
+// T_world_frame places in the world.
 #pragma once
 
 #include "models/robot_description.h"
