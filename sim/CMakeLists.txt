@@ -1,3 +1,8 @@
-add_library(switchopt_sim STATIC mujoco_errors.cc mjcf_builder.cc world.cc scene_checks.cc kinematics.cc chain_kinematics.cc collision_query.cc query_pairs.cc primitive_distance.cc worker_pool.cc trajectory_timing.cc physics_session.cc executor.cc)
+# switchopt_sim: MuJoCo worlds of the robot and a scene, kinematics, collision queries, the exact convex
+# primitives, trajectory timing and execution in physics, and the worker pool parallel loops run on.
+add_library(switchopt_sim STATIC
+  mujoco_errors.cc mjcf_builder.cc world.cc scene_checks.cc kinematics.cc chain_kinematics.cc collision_query.cc
+  query_pairs.cc convex_solid.cc geom_solid.cc primitive_distance.cc line_interval.cc prism_extent.cc worker_pool.cc
+  trajectory_timing.cc physics_session.cc executor.cc)
 target_include_directories(switchopt_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(switchopt_sim PUBLIC switchopt_models mujoco::mujoco Eigen3::Eigen)
