@@ -9,6 +9,7 @@
 #include "sim/geom_solid.h"
 #include "sim/primitive_distance.h"
 #include "tests/test_scene.h"
+#include "tests/finite_difference.h"
 
 namespace switchopt {
 namespace {
@@ -156,13 +157,10 @@ TEST_F(CollisionQueryTest, GradientsMatchFiniteDifferences) {
       if (p.distance_m < -0.005 || p.distance_m <= -world_->model()->geom_size[3 * p.geom_a] + 1e-6) continue;
       for (int c = 0; c < kDof; ++c) {
         const double h = 1e-6;
-        JointVector qp = q, qm = q;
-        qp[c] += h;
-        qm[c] -= h;
-        kin.SetConfiguration(qp);
-        const auto plus = query.Query(kin, false);
-        kin.SetConfiguration(qm);
-        const auto minus = query.Query(kin, false);
+        const auto [plus, minus] = testing::AtPlusMinus(q, c, h, [&](const JointVector& x) {
+          kin.SetConfiguration(x);
+          return query.Query(kin, false);
+        });
         const ContactPair* pp = Find(plus, p.geom_a, p.geom_b);
         const ContactPair* pm = Find(minus, p.geom_a, p.geom_b);
         if (!pp || !pm) continue;

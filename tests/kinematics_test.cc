@@ -6,6 +6,7 @@
 
 #include "sim/kinematics.h"
 #include "tests/test_scene.h"
+#include "tests/finite_difference.h"
 
 namespace switchopt {
 namespace {
@@ -108,13 +109,10 @@ TEST_F(KinematicsTest, JacobianMatchesFiniteDifferences) {
     const FrameJacobian J = kin.Jacobian(site);
     const double h = 1e-6;
     for (int c = 0; c < kDof; ++c) {
-      JointVector qp = q, qm = q;
-      qp[c] += h;
-      qm[c] -= h;
-      kin.SetConfiguration(qp);
-      const Pose Tp = kin.FramePose(site);
-      kin.SetConfiguration(qm);
-      const Pose Tm = kin.FramePose(site);
+      const auto [Tp, Tm] = testing::AtPlusMinus(q, c, h, [&](const JointVector& x) {
+        kin.SetConfiguration(x);
+        return kin.FramePose(site);
+      });
       const Eigen::Vector3d dp = (Tp.position - Tm.position) / (2 * h);
       const Eigen::Vector3d dr = RotationDelta(Tm.rotation, Tp.rotation) / (2 * h);
       EXPECT_LT((dp - J.block<3, 1>(0, c)).norm(), 1e-6 + 1e-4 * dp.norm()) << "column " << c;

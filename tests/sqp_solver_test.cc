@@ -10,6 +10,7 @@
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/strategy/trial.h"
 #include "tests/test_scene.h"
+#include "tests/finite_difference.h"
 
 namespace switchopt {
 namespace {
@@ -177,13 +178,10 @@ TEST_F(SqpSolverTest, PoseResidualJacobianMatchesFiniteDifferences) {
   const PoseResidualJacobian J = ComputePoseResidualJacobian(kin.FramePose(site), kin.Jacobian(site));
   for (int c = 0; c < kDof; ++c) {
     const double h = 1e-6;
-    JointVector qp = q, qm = q;
-    qp[c] += h;
-    qm[c] -= h;
-    kin.SetConfiguration(qp);
-    const PoseResidual rp = ComputePoseResidual(kin.FramePose(site), target_.T_world_standoff);
-    kin.SetConfiguration(qm);
-    const PoseResidual rm = ComputePoseResidual(kin.FramePose(site), target_.T_world_standoff);
+    const auto [rp, rm] = testing::AtPlusMinus(q, c, h, [&](const JointVector& x) {
+      kin.SetConfiguration(x);
+      return ComputePoseResidual(kin.FramePose(site), target_.T_world_standoff);
+    });
     EXPECT_LT(((rp - rm) / (2 * h) - J.col(c)).norm(), 1e-6) << "column " << c;
   }
 }
