@@ -8,7 +8,13 @@ function(switchopt_test name libs)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# SWITCHOPT_E2E_TESTS=OFF leaves the e2e tests out of the build (CI's sanitizer pass does not run them).
+option(SWITCHOPT_E2E_TESTS "Build the end-to-end tests (label e2e)" ON)
+
 function(switchopt_cli_test name libs)
+  if(NOT SWITCHOPT_E2E_TESTS)
+    return()
+  endif()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
   add_dependencies(${name} switchopt)
@@ -41,9 +47,11 @@ switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.c
 switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
 switchopt_test(trial_result_json_test switchopt_planner trial_result_json_test.cc)
 # Plans and executes three grasps (~1 min): end to end like the CLI tests, so labelled e2e.
-add_executable(grasp_families_test grasp_families_test.cc)
-target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
-gtest_discover_tests(grasp_families_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+if(SWITCHOPT_E2E_TESTS)
+  add_executable(grasp_families_test grasp_families_test.cc)
+  target_link_libraries(grasp_families_test PRIVATE switchopt_planner GTest::gtest_main)
+  gtest_discover_tests(grasp_families_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+endif()
 switchopt_test(ompl_test switchopt_planner ompl_test.cc)
 switchopt_cli_test(grasp_test switchopt_grasp grasp_test.cc)
 switchopt_test(grasp_import_test switchopt_grasp grasp_import_test.cc)
@@ -55,8 +63,10 @@ switchopt_cli_test(bench_test switchopt_cli bench_test.cc)
 switchopt_cli_test(bad_input_test "" bad_input_test.cc)
 # Your own scene and grasp files, the Fetch grasp import and videos, through the binary (scene_file_test.cc).
 switchopt_cli_test(scene_file_test nlohmann_json::nlohmann_json scene_file_test.cc)
-target_include_directories(scene_file_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_include_directories(bad_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+if(SWITCHOPT_E2E_TESTS)
+  target_include_directories(scene_file_test PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(bad_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
 
 # Fuzz: mutated input files through the binary (tests/fuzz/). Labelled "fuzz", not "e2e": the sanitizer
 # pass of .ci/run runs it against its instrumented binary (a sanitizer report fails a case), with fewer
