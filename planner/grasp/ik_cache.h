@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "planner/grasp/grasp.h"
-#include "planner/grasp/ik.h"
+#include "sim/pose_ik.h"
 
 namespace switchopt {
 

@@ -1,4 +1,4 @@
-#include "planner/grasp/ik.h"
+#include "sim/pose_ik.h"
 
 #include <Eigen/Cholesky>
 #include <cmath>
