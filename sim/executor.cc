@@ -1,6 +1,5 @@
 #include "sim/executor.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
@@ -9,9 +8,11 @@
 #include <set>
 #include <stdexcept>
 
+#include "models/pose_math.h"
 #include "sim/collision_query.h"
 #include "sim/kinematics.h"
 #include "sim/physics_session.h"
+#include "sim/pose_ik.h"
 #include "sim/trajectory_timing.h"
 
 namespace switchopt {
@@ -21,89 +22,54 @@ constexpr double kMaxFingerOpeningM = 0.09;  // both fingers at their 0.045 stop
 // Cartesian tracking error needs two FK evaluations; every 5 steps (10 ms at the default timestep)
 // resolves the error's time course well and keeps the cost off the physics loop.
 constexpr int kCartesianErrorEverySteps = 5;
-constexpr int kLiftIkIterations = 5;  // DLS iterations per lift waypoint (each a 1 cm move by default)
+constexpr int kLiftIkIterations = 5;  // pose IK steps per lift waypoint (each a 1 cm move by default)
 
 std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
 
 // Reference of the planning group at time t since the phase started.
 using Reference = std::function<void(double t_s, JointVector* q, JointVector* qd)>;
 
-// Rows the lift must keep (clearance constraints): for each robot pair nearer than its margin, other than
-// the gripper against the held object, d(q + dq) ~ d + g dq should reach the margin.
-struct Clearances {
-  Eigen::Matrix<double, Eigen::Dynamic, kArmDof> G;
-  Eigen::VectorXd needed;  // margin - distance (m), > 0
-};
-
-Clearances ViolatedClearances(const CollisionQuery& query, const Kinematics& kin) {
+// The clearances the lift must keep, as rows to stack under its pose IK steps: for each robot pair nearer
+// than its margin, other than the gripper against the held object, d(q + dq) ~ d + g dq should reach the
+// margin, so the step slides the elbow away from the head rather than into it.
+StackedRows ViolatedClearances(const CollisionQuery& query, const Kinematics& kin) {
   std::vector<ContactPair> pairs = query.Query(kin, true);
-  Clearances c;
   std::vector<int> keep;
   for (int i = 0; i < static_cast<int>(pairs.size()); ++i)
     if (pairs[i].violation_m() > 0 && (pairs[i].self || kin.world().model()->geom_bodyid[pairs[i].geom_b] != query.target_body()))
       keep.push_back(i);
+  StackedRows c;
   c.G.resize(keep.size(), kArmDof);
-  c.needed.resize(keep.size());
+  c.target.resize(keep.size());
   for (int r = 0; r < static_cast<int>(keep.size()); ++r) {
     c.G.row(r) = pairs[keep[r]].gradient.leftCols<kArmDof>();
-    c.needed[r] = pairs[keep[r]].violation_m();
+    c.target[r] = pairs[keep[r]].violation_m();  // margin - distance (m), > 0
   }
   return c;
-}
-
-// One damped-least-squares step of torso + arm toward the pose (p, R) of `site`, within joint limits,
-// stacked with the violated clearances of `query` (so the lift slides the elbow away from the head
-// rather than into it). Joints the step would push past a limit are locked and the step re-solved
-// without them: otherwise a joint at its stop (typically the torso at 0.35) keeps taking its share of the
-// motion and the clamp throws it away, so the frame never quite arrives.
-JointVector DlsStep(Kinematics& kin, int site, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
-                    const JointVector& q, const World& world, const CollisionQuery& query) {
-  kin.SetConfiguration(q);
-  const Pose T = kin.FramePose(site);
-  const Clearances clear = ViolatedClearances(query, kin);
-  const int rows = 6 + static_cast<int>(clear.needed.size());
-  Eigen::MatrixXd J(rows, kArmDof);
-  Eigen::VectorXd e(rows);
-  J.topRows<6>() = kin.Jacobian(site).leftCols<kArmDof>();
-  e.head<6>() = PoseErrorTwist(T, p, R);
-  J.bottomRows(rows - 6) = clear.G;
-  e.tail(rows - 6) = clear.needed;
-  const JointVector lo = world.lower_limits(), hi = world.upper_limits();
-  JointVector out = q;
-  for (int pass = 0; pass < 2; ++pass) {
-    const Eigen::MatrixXd JJt = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(rows, rows);
-    const Eigen::Matrix<double, kArmDof, 1> dq = J.transpose() * JJt.ldlt().solve(e);
-    out.head<kArmDof>() = q.head<kArmDof>() + dq;
-    bool locked = false;
-    for (int i = 0; i < kArmDof; ++i)
-      if (out[i] < lo[i] || out[i] > hi[i]) {
-        J.col(i).setZero();
-        locked = true;
-      }
-    if (!locked) break;
-  }
-  return out.cwiseMax(lo).cwiseMin(hi);
 }
 
 // Waypoints that move the grasping frame lift_m straight up at constant orientation, starting at q0,
 // keeping the planner's clearances (self and environment; the held object excepted) where the straight
 // lift allows. The torso lift joint is vertical and carries both arms and the head, so raising it lifts
-// the hand without changing any arm-body distance; the arm only takes what the torso's limit leaves.
+// the hand without changing any arm-body distance; pose IK steps of torso + arm (sim/pose_ik.h), with the
+// violated clearances stacked in, take what the torso's limit leaves.
 std::vector<JointVector> LiftWaypoints(const World& world, const std::string& target, const JointVector& q0,
                                        double lift_m, int steps) {
-  Kinematics kin(world);
+  Kinematics kin(world);  // full model: the clearances
+  PoseIk ik(world);
   const CollisionQuery query(world, CollisionMargins{}, target);
-  const int site = world.FrameSite(world.grasp_frame());
   kin.SetConfiguration(q0);
-  const Pose T0 = kin.FramePose(site);
-  const Eigen::Matrix3d R0 = T0.rotation.toRotationMatrix();
+  const Pose T0 = kin.FramePose(world.FrameSite(world.grasp_frame()));
   std::vector<JointVector> path = {q0};
   JointVector q = q0;
   const double torso_top = world.upper_limits()[kTorsoIndex];
   for (int k = 1; k <= steps; ++k) {
-    const Eigen::Vector3d p = T0.position + Eigen::Vector3d(0, 0, lift_m * k / steps);
+    const Pose T = MakePose(T0.position + Eigen::Vector3d(0, 0, lift_m * k / steps), T0.rotation);
     q[kTorsoIndex] = std::min(q0[kTorsoIndex] + lift_m * k / steps, torso_top);
-    for (int it = 0; it < kLiftIkIterations; ++it) q = DlsStep(kin, site, p, R0, q, world, query);
+    for (int it = 0; it < kLiftIkIterations; ++it) {
+      kin.SetConfiguration(q);
+      q = ik.Step(q, T, ViolatedClearances(query, kin));
+    }
     q.tail<kDof - kArmDof>() = q0.tail<kDof - kArmDof>();  // fingers keep squeezing
     path.push_back(q);
   }

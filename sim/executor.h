@@ -11,8 +11,8 @@
 //               +-close_force_n, so each finger squeezes with at most close_force_n.
 //   "lift":     the grasping frame moves lift_height_m straight up (world z) at a fixed orientation: the
 //               torso rises first (it is vertical and carries both arms and the head, so no arm-body
-//               distance changes), and differential IK (damped least squares on torso + arm, Jacobian
-//               from Kinematics) takes what its upper limit leaves, with the violated clearances of the
+//               distance changes), and steps of the pose IK (sim/pose_ik.h: damped least squares on
+//               torso + arm) take what its upper limit leaves, with the violated clearances of the
 //               default CollisionMargins (self, environment; the held object excepted) stacked into the
 //               least squares; from the final planned configuration, time-parameterized like the approach.
 //   "hold":     every reference fixed for hold_duration_s.
@@ -43,7 +43,7 @@ struct ExecutionOptions {
   double close_duration_s = 0.8;        // finger reference ramp from open to closed (s), > 0
   double close_settle_s = 0.4;          // wait after the ramp before lifting (s), >= 0
   double lift_height_m = 0.10;          // grasping-frame lift (m), > 0
-  int lift_ik_steps = 10;               // lift waypoints (each solved by DLS from the previous), >= 1
+  int lift_ik_steps = 10;               // lift waypoints (each reached by pose IK steps from the previous), >= 1
   double hold_duration_s = 2.0;         // hold after the lift (s), >= 0
   double timestep_s = 0.002;            // physics timestep (s), (0, 0.01]
   bool gravity_compensation = true;     // ideal gravity compensation of the robot (physics_session.h)

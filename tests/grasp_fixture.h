@@ -1,15 +1,16 @@
 // A hand-made grasp of the tomato soup can in scene 10 (no planner needed): a raised via pose, a standoff
-// and the grasp, solved with a small damped-least-squares IK. Shared by the executor and figure tests.
+// and the grasp, solved with the pose IK. Shared by the executor and figure tests.
 #pragma once
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <vector>
 
+#include "models/pose_math.h"
 #include "sim/kinematics.h"
+#include "sim/pose_ik.h"
 
 namespace switchopt::testing {
 
@@ -24,22 +25,16 @@ inline JointVector Config(std::initializer_list<double> arm, double finger) {
   return q;
 }
 
-// Damped-least-squares IK of the grasping frame (torso + arm) from `seed`; fingers are kept.
-inline JointVector SolveIk(const World& world, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, JointVector q) {
-  Kinematics kin(world);
-  const int site = world.FrameSite(RightArm().grasp_frame);
-  for (int it = 0; it < 200; ++it) {
-    kin.SetConfiguration(q);
-    const Pose T = kin.FramePose(site);
-    const Eigen::Matrix<double, 6, 1> e = PoseErrorTwist(T, p, R);
-    if (e.head<3>().norm() < 1e-5 && e.tail<3>().norm() < 1e-4) return q;
-    const Eigen::Matrix<double, 6, kArmDof> J = kin.Jacobian(site).leftCols<kArmDof>();
-    const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
-    q.head<kArmDof>() += J.transpose() * A.ldlt().solve(e);
-    q = q.cwiseMax(world.lower_limits()).cwiseMin(world.upper_limits());
-  }
-  ADD_FAILURE() << "IK did not converge";
-  return q;
+// Pose IK (sim/pose_ik.h) of the grasping frame (torso + arm) to (p, R) from `seed`; fingers are kept.
+// Tolerances far below the planner's: the hand-made plans should put the frame where the test says.
+inline JointVector SolveIk(const World& world, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const JointVector& seed) {
+  PoseIkOptions o;
+  o.position_tolerance_m = 1e-5;
+  o.orientation_tolerance_rad = 1e-4;
+  o.max_iterations = 200;
+  const PoseIk::Result r = PoseIk(world, o).Solve(MakePose(p, R), seed);
+  if (!r.converged) ADD_FAILURE() << "IK did not converge: " << r.error.position_m << " m, " << r.error.orientation_rad << " rad";
+  return r.q;
 }
 
 // Arm raised above the table edge, hand in front of the right shoulder (fingers closed): clears the

@@ -1,4 +1,4 @@
-// Grasp IK and the per-trial IK cache.
+// Pose IK (sim/pose_ik.h), grasp IK (planner/grasp/grasp_ik.h) and the per-trial IK cache.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "planner/grasp/grasp_generator.h"
 #include "planner/grasp/ik_cache.h"
+#include "sim/pose_ik.h"
 #include "models/pose_math.h"
 #include "tests/test_scene.h"
 
@@ -155,6 +156,39 @@ TEST_F(IkTest, CacheResultsDoNotDependOnOrderOrThreads) {
   EXPECT_EQ(forward.computed(), forward.size());
   EXPECT_THROW(forward.Get(forward.size()), std::out_of_range);
   (void)other_seed;
+}
+
+// What the executor's lift relies on: rows stacked into a Step are honoured. At a solved pose the pose rows
+// ask for no motion, so a clearance-like row asking the elbow (joint 4) for +0.05 rad moves it by that much
+// (the arm is redundant: 8 joints against 6 pose rows) while the other joints hold the frame to first order; without
+// the row the step stays where it is. A joint pinned at its limit is not pushed past it.
+TEST_F(IkTest, StepHonoursStackedRows) {
+  PoseIk ik(*world_);
+  JointVector q = StartConfiguration(RightArm());
+  q.head<kArmDof>() = 0.5 * (world_->lower_limits() + world_->upper_limits()).head<kArmDof>();
+  const Pose T = Fk(*world_, q);
+  const StackedRows none{Eigen::Matrix<double, 0, kArmDof>(), Eigen::VectorXd()};
+  EXPECT_LT((ik.Step(q, T, none) - q).norm(), 1e-9);
+
+  constexpr int kElbow = 4;
+  StackedRows push{Eigen::Matrix<double, 1, kArmDof>::Zero(), Eigen::VectorXd::Constant(1, 0.05)};
+  push.G(0, kElbow) = 1.0;
+  const JointVector moved = ik.Step(q, T, push);
+  EXPECT_NEAR(moved[kElbow] - q[kElbow], 0.05, 1e-3);
+  JointVector elbow_only = q;  // the same elbow motion with no other joint compensating
+  elbow_only[kElbow] = moved[kElbow];
+  EXPECT_LT(PoseErrorOf(Fk(*world_, moved), T).position_m, 0.5 * PoseErrorOf(Fk(*world_, elbow_only), T).position_m)
+      << "the pose rows must still hold the frame (to first order)";
+  EXPECT_EQ(moved.tail<kDof - kArmDof>(), q.tail<kDof - kArmDof>()) << "fingers are not solved for";
+
+  JointVector top = q;
+  top[kTorsoIndex] = world_->upper_limits()[kTorsoIndex];
+  StackedRows up{Eigen::Matrix<double, 1, kArmDof>::Zero(), Eigen::VectorXd::Constant(1, 0.05)};
+  up.G(0, kTorsoIndex) = 1.0;
+  EXPECT_EQ(ik.Step(top, Fk(*world_, top), up)[kTorsoIndex], world_->upper_limits()[kTorsoIndex]);
+
+  const StackedRows mismatched{Eigen::Matrix<double, 2, kArmDof>::Zero(), Eigen::VectorXd::Zero(1)};
+  EXPECT_THROW(ik.Step(q, T, mismatched), std::invalid_argument);
 }
 
 TEST(IkOptionsTest, ValidateRejectsBadValues) {

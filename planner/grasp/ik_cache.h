@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "planner/grasp/grasp.h"
-#include "sim/pose_ik.h"
+#include "planner/grasp/grasp_ik.h"
 
 namespace switchopt {
 

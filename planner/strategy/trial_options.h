@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "planner/grasp/grasp_generator.h"
-#include "sim/pose_ik.h"
+#include "planner/grasp/grasp_ik.h"
 #include "planner/strategy/ompl_options.h"
 #include "planner/trajopt/problem_options.h"
 #include "planner/trajopt/sqp_solver.h"
