@@ -4,15 +4,6 @@
 
 namespace switchopt {
 
-Eigen::Matrix<double, 6, 1> PoseErrorTwist(const Pose& T, const Eigen::Vector3d& p_target,
-                                           const Eigen::Matrix3d& R_target) {
-  Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = p_target - T.position;
-  const Eigen::AngleAxisd rot(R_target * T.rotation.toRotationMatrix().transpose());
-  e.tail<3>() = rot.angle() * rot.axis();
-  return e;
-}
-
 Kinematics::Kinematics(const World& world) : world_(world), data_(world.NewData()) {
   const int nv = world.model()->nv;
   jacp_.resize(3 * nv);

@@ -17,11 +17,6 @@ namespace switchopt {
 // joint unit), both in the world frame. Columns in World::group() joint order.
 using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
 
-// The small motion (world frame) that takes pose T to (p_target, R_target): linear part p_target - p (m),
-// angular part the rotation vector of R_target R^T (rad). What damped-least-squares IK steps reduce.
-Eigen::Matrix<double, 6, 1> PoseErrorTwist(const Pose& T, const Eigen::Vector3d& p_target,
-                                           const Eigen::Matrix3d& R_target);
-
 // Shared by Kinematics and ChainKinematics. The pose of a site of d (world frame), and the site's
 // Jacobian columns of the planning joints: dof[c] is planning joint c's dof address in m, < 0 for a joint
 // m lacks (its column is zero). mj_kinematics and mj_comPos must be current; jacp/jacr: 3 x nv scratch.
