@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "planner/grasp/grasp.h"
-#include "planner/grasp/ik.h"
+#include "planner/grasp/grasp_ik.h"
 #include "sim/worker_pool.h"
 
 namespace switchopt {

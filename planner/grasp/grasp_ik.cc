@@ -1,64 +1,26 @@
-#include "planner/grasp/ik.h"
+#include "planner/grasp/grasp_ik.h"
 
-#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "models/pose_math.h"
 #include "sim/seeded_stream.h"
 
 namespace switchopt {
-namespace {
-
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-using ArmJacobian = Eigen::Matrix<double, 6, kArmDof>;
-
-constexpr double kMinDamping = 1e-6;
-constexpr double kMaxDamping = 10.0;
-
-// Weighted 6-D error: [p_target - p; w * rotation vector of R_target R^T] (world frame).
-Vector6 WeightedError(const Pose& T, const Pose& target, double w) {
-  Vector6 e;
-  e.head<3>() = target.position - T.position;
-  const Eigen::AngleAxisd aa(target.rotation * T.rotation.conjugate());
-  double angle = aa.angle();
-  Eigen::Vector3d axis = aa.axis();
-  if (angle > M_PI) {  // shortest rotation
-    angle = 2 * M_PI - angle;
-    axis = -axis;
-  }
-  e.tail<3>() = w * angle * axis;
-  return e;
-}
-
-}  // namespace
 
 std::string IkOptions::Validate() const {
-  if (!(position_tolerance_m > 0 && position_tolerance_m < 0.1)) return "position_tolerance_m must be in (0, 0.1)";
-  if (!(orientation_tolerance_rad > 0 && orientation_tolerance_rad < 1)) return "orientation_tolerance_rad must be in (0, 1)";
-  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (const std::string why = PoseIkOptions::Validate(); !why.empty()) return why;
   if (seeds < 1) return "seeds must be >= 1";
-  if (!(orientation_weight_m_per_rad > 0 && std::isfinite(orientation_weight_m_per_rad)))
-    return "orientation_weight_m_per_rad must be > 0";
-  if (!(initial_damping >= kMinDamping && initial_damping <= kMaxDamping)) return "initial_damping must be in [1e-6, 10]";
-  if (!(max_step > 0 && max_step <= 3.2)) return "max_step must be in (0, 3.2]";
-  if (stall_window < 1) return "stall_window must be >= 1";
-  if (!(stall_ratio > 0 && stall_ratio <= 1)) return "stall_ratio must be in (0, 1]";
   if (standoff_seeds < 1) return "standoff_seeds must be >= 1";
   if (!(standoff_perturbation >= 0 && standoff_perturbation < 3.2)) return "standoff_perturbation must be in [0, 3.2)";
   if (!(max_standoff_distance > 0 && std::isfinite(max_standoff_distance))) return "max_standoff_distance must be > 0";
   return "";
 }
 
-PoseError PoseErrorOf(const Pose& T_world_frame, const Pose& T_world_target) {
-  return {(T_world_target.position - T_world_frame.position).norm(),
-          AngleBetween(T_world_frame.rotation, T_world_target.rotation)};
-}
-
 IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
                    const IkOptions& options)
-    : world_(world), options_(options), kin_(world), chain_(world), collisions_(world, margins, target_object),
+    : world_(world), options_(options), pose_(world, options), kin_(world), collisions_(world, margins, target_object),
       site_(world.FrameSite(world.grasp_frame())), lower_(world.lower_limits()), upper_(world.upper_limits()) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("IK options: " + why);
   if (const std::string why = margins.Validate(); !why.empty()) throw std::invalid_argument("collision margins: " + why);
@@ -84,78 +46,10 @@ IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const st
   shoulder_high_ = Eigen::Vector3d(d->xpos + 3 * shoulder);
 }
 
-JointVector IkSolver::Clamp(JointVector q) const { return q.cwiseMax(lower_).cwiseMin(upper_); }
-
 bool IkSolver::OutOfReach(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d s = shoulder_high_ - shoulder_low_;
   const double t = s.squaredNorm() > 0 ? std::clamp((p - shoulder_low_).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
   return (p - (shoulder_low_ + t * s)).norm() > reach_m_ + 1e-6;
-}
-
-IkSolver::PoseResult IkSolver::SolvePose(const Pose& target, const JointVector& seed) {
-  const double w = options_.orientation_weight_m_per_rad;
-  PoseResult r;
-  r.q = Clamp(seed);
-  chain_.SetConfiguration(r.q);
-  Vector6 e = WeightedError(chain_.FramePose(), target, w);
-  double lambda = options_.initial_damping;
-  // Iterate to a tenth of the tolerances (LM converges quadratically there, so it costs an iteration or two)
-  // so that accepted poses sit well inside them; acceptance below uses the tolerances themselves.
-  auto converged = [&](const Vector6& err) {
-    return err.head<3>().norm() <= 0.1 * options_.position_tolerance_m &&
-           err.tail<3>().norm() <= 0.1 * w * options_.orientation_tolerance_rad;
-  };
-  ArmJacobian J;
-  bool need_jacobian = true;
-  double window_start_error = e.norm();
-  for (r.iterations = 0; r.iterations < options_.max_iterations && !converged(e); ++r.iterations) {
-    // A seed whose error stops shrinking sits in a local minimum (often against the joint limits):
-    // give up on it early so that unreachable targets stay cheap.
-    if (r.iterations > 0 && r.iterations % options_.stall_window == 0) {
-      if (e.norm() > options_.stall_ratio * window_start_error) break;
-      window_start_error = e.norm();
-    }
-    if (need_jacobian) {
-      const FrameJacobian full = chain_.Jacobian();
-      J.topRows<3>() = full.topRows<3>().leftCols<kArmDof>();
-      J.bottomRows<3>() = w * full.bottomRows<3>().leftCols<kArmDof>();
-    }
-    // Joints pinned at a limit are dropped where the unconstrained step would push them further out.
-    ArmJacobian Jf = J;
-    Eigen::Matrix<double, kArmDof, 1> dq;
-    for (int pass = 0; pass < 2; ++pass) {
-      const Eigen::Matrix<double, 6, 6> A = Jf * Jf.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
-      dq = Jf.transpose() * A.ldlt().solve(e);
-      bool dropped = false;
-      for (int i = 0; i < kArmDof; ++i)
-        if ((r.q[i] <= lower_[i] && dq[i] < 0) || (r.q[i] >= upper_[i] && dq[i] > 0)) {
-          Jf.col(i).setZero();
-          dropped = true;
-        }
-      if (!dropped) break;
-    }
-    const double biggest = dq.cwiseAbs().maxCoeff();
-    if (biggest > options_.max_step) dq *= options_.max_step / biggest;
-    JointVector q_new = r.q;
-    q_new.head<kArmDof>() += dq;
-    q_new = Clamp(q_new);
-    chain_.SetConfiguration(q_new);
-    const Vector6 e_new = WeightedError(chain_.FramePose(), target, w);
-    if (e_new.squaredNorm() < e.squaredNorm()) {  // accept: trust the linear model more
-      r.q = q_new;
-      e = e_new;
-      lambda = std::max(kMinDamping, 0.3 * lambda);
-      need_jacobian = true;
-    } else {  // reject: damp harder from the same point
-      lambda *= 4.0;
-      need_jacobian = false;
-      if (lambda > kMaxDamping) break;  // stuck in a local minimum or against the limits
-    }
-  }
-  chain_.SetConfiguration(r.q);
-  r.error = PoseErrorOf(chain_.FramePose(), target);
-  r.converged = r.error.position_m <= options_.position_tolerance_m && r.error.orientation_rad <= options_.orientation_tolerance_rad;
-  return r;
 }
 
 std::string IkSolver::CollisionAt(const JointVector& q) {

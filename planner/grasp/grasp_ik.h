@@ -1,36 +1,29 @@
-// Grasp IK: joint configurations of the torso + the World's arm (kArmDof = 8) that put its grasping frame at a grasp
-// pose and at its standoff pose, within joint limits and free of collisions.
+// Grasp IK: joint configurations of the torso + the World's arm (kArmDof = 8) that put its grasping frame
+// at a grasp pose and at its standoff pose, within joint limits and free of collisions.
 //
-// Method: Levenberg-Marquardt on the 6-D pose error (position in m; orientation as the world-frame
-// rotation vector, weighted by orientation_weight_m_per_rad) with the analytic site Jacobian from
-// Kinematics; steps are clamped to the joint limits, and joints pinned at a limit that the step pushes
-// further out are dropped from that step. Several seeds are tried in order: the start configuration, then
-// random in-limit configurations. The finger joints are not solved for: each finger is at opening_m / 2 at
-// the grasp and 0 (closed) at the standoff, as the paper holds the fingers closed until the standoff.
+// Method: the pose IK of sim/pose_ik.h (Levenberg-Marquardt on the weighted 6-D pose error, joint-limit
+// clamping) from several seeds in order: the start configuration, then random in-limit configurations;
+// the standoff from the grasp solution, then perturbations of it. The finger joints are not solved for:
+// each finger is at opening_m / 2 at the grasp and 0 (closed) at the standoff, as the paper holds the
+// fingers closed until the standoff.
 // Units: metres and radians; poses are world-frame (base_footprint).
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "models/tiago_setup.h"
-#include "sim/chain_kinematics.h"
 #include "sim/collision_query.h"
 #include "sim/kinematics.h"
+#include "sim/pose_ik.h"
 
 namespace switchopt {
 
-struct IkOptions {
-  double position_tolerance_m = 1e-3;           // accepted position error of the grasping frame
-  double orientation_tolerance_rad = 0.00872665;  // accepted orientation error (0.5°)
-  int max_iterations = 80;                      // LM iterations per seed
+// The pose IK's options (tolerances, iterations, damping: sim/pose_ik.h) and the grasp IK's own.
+struct IkOptions : PoseIkOptions {
   int seeds = 8;                                // start configuration + (seeds - 1) random ones
-  double orientation_weight_m_per_rad = 0.2;    // error metric: metres per radian
-  double initial_damping = 0.01;                // LM damping lambda (m); adapted per step
-  double max_step = 0.3;                        // largest change of one joint per iteration (rad or m)
-  int stall_window = 10;                        // a seed stops when its weighted error did not shrink ...
-  double stall_ratio = 0.5;                     // ... below this fraction over the last stall_window iterations
   int standoff_seeds = 3;                       // the grasp solution, then perturbations of it
   double standoff_perturbation = 0.3;           // rad / m, uniform per joint, for the extra standoff seeds
   double max_standoff_distance = 1.5;           // largest |q_standoff - q_grasp| (8-joint norm) accepted
@@ -48,13 +41,7 @@ struct IkSolution {
   std::string failure;  // why not reachable (the furthest any seed got), "" when reachable
 };
 
-// The pose error of a frame: position (m) and rotation angle (rad) between T_world_frame and target.
-struct PoseError {
-  double position_m = 0.0, orientation_rad = 0.0;
-};
-PoseError PoseErrorOf(const Pose& T_world_frame, const Pose& T_world_target);
-
-// One thread's IK engine (owns a Kinematics; the World is shared read-only).
+// One thread's grasp IK engine (owns a PoseIk and a Kinematics; the World is shared read-only).
 class IkSolver {
  public:
   // `target_object` gets the gripper-target margin in the collision checks (may be empty). Throws
@@ -62,14 +49,9 @@ class IkSolver {
   IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
            const IkOptions& options = {});
 
-  struct PoseResult {
-    bool converged = false;
-    JointVector q = JointVector::Zero();  // best configuration found (fingers as in the seed)
-    PoseError error;
-    int iterations = 0;
-  };
+  using PoseResult = PoseIk::Result;
   // Pose IK of the grasping frame from `seed` (finger joints kept from the seed; clamped into the limits).
-  PoseResult SolvePose(const Pose& T_world_target, const JointVector& seed);
+  PoseResult SolvePose(const Pose& T_world_target, const JointVector& seed) { return pose_.Solve(T_world_target, seed); }
 
   // Grasp + standoff IK as described above. Random seeds derive from `seed_key` only.
   IkSolution SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_standoff, double opening_m, uint64_t seed_key);
@@ -83,14 +65,13 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
 
  private:
-  JointVector Clamp(JointVector q) const;
   bool SolveStandoff(const Pose& T_world_standoff, const JointVector& q_grasp, uint64_t seed_key, PoseResult* best,
                      std::string* failure);
 
   const World& world_;
   IkOptions options_;
+  PoseIk pose_;            // the pose iterations
   Kinematics kin_;         // full model: collision checks
-  ChainKinematics chain_;  // grasp-frame chain only: the pose iterations (same numbers, ~4x cheaper)
   CollisionQuery collisions_;
   int site_;
   JointVector lower_, upper_;
