@@ -1,4 +1,4 @@
-// Dual-arm trials (planner/arm_trial.h): the answer rule, and a trial whose object only the left arm
+// Dual-arm trials (planner/strategy/arm_trial.h): the answer rule, and a trial whose object only the left arm
 // reaches keeps the left arm's answer and records both arms' outcomes.
 #include <gtest/gtest.h>
 

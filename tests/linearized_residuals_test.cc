@@ -1,4 +1,4 @@
-// The convexified subproblem's Ceres cost functions (planner/linearized_residuals.h): residuals against
+// The convexified subproblem's Ceres cost functions (planner/trajopt/linearized_residuals.h): residuals against
 // their definitions, and the Jacobians Ceres is given against central finite differences, on both sides
 // of the hinges' kinks.
 #include <gtest/gtest.h>

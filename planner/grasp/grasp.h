@@ -3,7 +3,7 @@
 // Grasp frame = the planning group's gripper_<side>_grasping_frame: x = approach direction (out of the palm, along
 // the fingers), y = finger closing axis (the right finger moves along -y, the left along +y), z = pad width.
 // The finger pads run from x = -0.010 to +0.100 (centre +0.045); the palm face is at x = -0.022.
-// Units: metres, radians. Poses are T_parent_child (see planner/pose_math.h).
+// Units: metres, radians. Poses are T_parent_child (see models/pose_math.h).
 #pragma once
 
 #include <string>

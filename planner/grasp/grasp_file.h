@@ -1,6 +1,6 @@
 // A trial's grasp candidates from a grasp-set file (--grasp-file) instead of the generator.
 //
-// The file's candidates are poses in the object frame (T_object_grasp, planner/grasp_io.h); they are placed
+// The file's candidates are poses in the object frame (T_object_grasp, planner/grasp/grasp_io.h); they are placed
 // at the object's resting pose in the trial's scene, so one file serves every scene holding that object.
 // The file's own T_world_object (where it was written) and standoff_m are not used: the standoff is the
 // trial's (--standoff-m), like a generated set's. At most `max_count` (--grasps K) candidates are kept, the

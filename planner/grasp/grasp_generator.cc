@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The generator's draws (planner/seeded_draws.h: the same stream on every standard library).
+// The generator's draws (sim/seeded_stream.h: the same stream on every standard library).
 class Rng {
  public:
   explicit Rng(uint64_t seed) : engine_(seed) {}

@@ -29,7 +29,7 @@
 // Reachability is not considered (that is IK's job). The pool of accepted candidates is thinned to `count`
 // by farthest-point sampling (from the first accepted) on grasp position plus rotation_weight x rotation
 // angle; indices 0..n-1 follow that order, so any prefix is itself spread out.
-// Collision geometry: the URDF's gripper capsules (planner/gripper_model.h) against the scene's primitives
+// Collision geometry: the URDF's gripper capsules (planner/grasp/gripper_model.h) against the scene's primitives
 // with exact distances (planner/grasp/scene_solids.h, sim/primitive_distance.h) -- not MuJoCo, whose
 // cylinder distances are approximate.
 // Deterministic for a given (world, object, options); the seed changes the set.

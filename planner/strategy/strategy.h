@@ -34,7 +34,7 @@ class MultiGoalStrategy : public Strategy {
 };
 
 // MethodNames(): "single", "multi", "switchopt", "switchopt-noexplore", "switchopt-fullseed", and the
-// OMPL peers "ompl", "ompl-sequential" (planner/ompl_strategy.h).
+// OMPL peers "ompl", "ompl-sequential" (planner/strategy/ompl_strategy.h).
 std::unique_ptr<Strategy> MakeStrategy(const std::string& method);
 
 }  // namespace switchopt

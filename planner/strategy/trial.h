@@ -17,7 +17,7 @@ struct NoReachableGrasp : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One trial with the World's arm (options.arm is not consulted: planner/arm_trial.h chooses arms).
+// One trial with the World's arm (options.arm is not consulted: planner/strategy/arm_trial.h chooses arms).
 // The World must have options.problem.query_distance_m as its query distance. Throws std::invalid_argument
 // for invalid options or an unknown object, NoReachableGrasp when no candidate passes IK.
 TrialResult RunTrial(const World& world, const TrialOptions& options);
@@ -31,7 +31,7 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
 // sample of every colliding segment (in solver.evaluator()) and optimize on from rec.best() on its target,
 // judging the best on the repaired problem. Returns the number of rounds used.
 int RepairPath(const TrialOptions& options, TrialRecorder& rec, SqpSolver& solver);
-// The grasp set a trial plans toward: options.grasp_file's (planner/grasp_file.h), else options.grasps
+// The grasp set a trial plans toward: options.grasp_file's (planner/grasp/grasp_file.h), else options.grasps
 // generated candidates (options.grasp_seed).
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
 

@@ -14,7 +14,7 @@
 
 namespace switchopt {
 
-// The methods of paper §III-C, then the OMPL peers (planner/ompl_strategy.h).
+// The methods of paper §III-C, then the OMPL peers (planner/strategy/ompl_strategy.h).
 const std::vector<std::string>& MethodNames();  // single, multi, switchopt, switchopt-noexplore, switchopt-fullseed, ompl, ompl-sequential
 std::string MethodList();                       // the names above, comma-separated (error messages)
 
@@ -26,7 +26,7 @@ struct TrialOptions {
   // The user's own MJCF scene (scenes/README.md conventions); "" = the shipped scene `scene`. When set,
   // `scene` is kSceneFromFile and results name the scene by the file's name and content hash.
   std::string scene_file;
-  // A grasp-set JSON file (planner/grasp_io.h) for `object`, used instead of generating candidates;
+  // A grasp-set JSON file (planner/grasp/grasp_io.h) for `object`, used instead of generating candidates;
   // "" = generate. Its poses are taken in the object frame and placed at the scene's object pose.
   std::string grasp_file;
   std::string object = "035_power_drill";

@@ -1,6 +1,6 @@
 // Text mutations for the fuzz tests: what a new user's typo, a half-written file or a wrong tool does to a
 // scene, URDF, grasp set or result file. Works on the raw text, so it applies to XML and JSON alike.
-// Seeded through planner/seeded_draws.h: a case number means the same mutation everywhere.
+// Seeded through sim/seeded_stream.h: a case number means the same mutation everywhere.
 #pragma once
 
 #include <cctype>

@@ -1,5 +1,5 @@
 // `switchopt grasps`: the grasp candidates of one scene object (a shipped scene or --scene-file) as a
-// grasp-set JSON file (planner/grasp_io.h), which --grasp-file of `trial` and `bench` reads back.
+// grasp-set JSON file (planner/grasp/grasp_io.h), which --grasp-file of `trial` and `bench` reads back.
 #include <filesystem>
 #include <iostream>
 #include <limits>

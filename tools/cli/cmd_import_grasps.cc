@@ -1,5 +1,5 @@
 // `switchopt import-grasps --format scenereplica|mgg --in FILE --object ID --out FILE`: a published Fetch
-// grasp file as this project's grasp set for the PAL gripper (planner/grasp_import.h has the transform and
+// grasp file as this project's grasp set for the PAL gripper (planner/grasp/grasp_import.h has the transform and
 // the formats). What was dropped is counted on stderr, one line.
 #include <cstdio>
 #include <filesystem>
