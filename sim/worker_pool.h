@@ -4,7 +4,7 @@
 //
 // ParallelFor(count, max_slots, fn) calls fn(slot, item) once for every item in [0, count). A slot is a
 // participant of that one loop: the calling thread is always slot 0, and at most max_slots threads take
-// part, each with its own slot in [0, max_slots). Callers keep per-slot state (an IkSolver, a
+// part, each with its own slot in [0, max_slots). Callers keep per-slot state (a GraspIk, a
 // TrajectoryEvaluator) in a vector indexed by slot: no two threads ever use the same slot of one loop at
 // the same time. Which thread gets which item is not fixed, so fn's result must depend on the item only
 // (every use in the project writes item-indexed results).

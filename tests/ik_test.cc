@@ -63,7 +63,7 @@ TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
   IkOptions o;
   o.check_collisions = false;
   o.seeds = 20;
-  IkSolver solver(*world_, CollisionMargins{}, "", o);
+  GraspIk solver(*world_, CollisionMargins{}, "", o);
   std::mt19937_64 rng(11);
   int reachable = 0;
   const int n = 100;
@@ -87,7 +87,7 @@ TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
 // "Fast" by effort, not by the clock: a target beyond the reach bound costs no iteration at all, and one
 // within it but unreachable costs each seed only until its error stalls, far below max_iterations.
 TEST_F(IkTest, UnreachableTargetsFailFast) {
-  IkSolver solver(*world_, CollisionMargins{}, "box", {});
+  GraspIk solver(*world_, CollisionMargins{}, "box", {});
   Pose far = grasps_->WorldGrasp(0);
   far.position += Eigen::Vector3d(2.0, 0, 0);
   EXPECT_TRUE(solver.OutOfReach(far.position));
@@ -100,7 +100,7 @@ TEST_F(IkTest, UnreachableTargetsFailFast) {
   s = solver.SolveGrasp(behind, StandoffPose(behind, kDefaultStandoffM), 0.05, 2);
   EXPECT_FALSE(s.reachable);
   EXPECT_EQ(s.failure, "no grasp IK solution within tolerances from " + std::to_string(solver.options().seeds) + " seeds");
-  const IkSolver::PoseResult from_start = solver.SolvePose(behind, world_->start_configuration());
+  const GraspIk::PoseResult from_start = solver.SolvePose(behind, world_->start_configuration());
   EXPECT_FALSE(from_start.converged);
   EXPECT_LE(from_start.iterations, 2 * solver.options().stall_window) << "the stall rule should give up early";
 }

@@ -115,9 +115,19 @@ TEST_F(TrialTest, SameSeedSameResult) {
 }
 
 TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
-  const int initial = RunTrial(*world_, Small("single", 5)).initial_target;
+  // The initial target is chosen before the first step: a one-step run of each method shows it.
+  auto initial_target = [](const char* method) {
+    TrialOptions o = Small(method, 5);
+    o.switchopt.n_it = 1;
+    o.sqp.max_steps = 1;
+    o.switchopt.refine_max_steps = 1;
+    o.repair_rounds = 0;
+    return RunTrial(*world_, o).initial_target;
+  };
+  const int initial = initial_target("single");
   for (const char* m : {"switchopt", "switchopt-noexplore", "switchopt-fullseed"})
-    EXPECT_EQ(RunTrial(*world_, Small(m, 5)).initial_target, initial) << m;
+    EXPECT_EQ(initial_target(m), initial) << m;
+  EXPECT_EQ(RunTrial(*world_, Small("switchopt", 5)).initial_target, initial) << "the full run's start";
 }
 
 // Seed 4's full method explores at its first decision point; seed 1's decides twice.

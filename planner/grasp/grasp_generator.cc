@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
-#include "planner/grasp/gripper_model.h"
-#include "sim/seeded_stream.h"
 #include "models/pose_math.h"
+#include "planner/grasp/gripper_model.h"
 #include "planner/grasp/scene_solids.h"
 #include "sim/line_interval.h"
 #include "sim/primitive_distance.h"
 #include "sim/prism_extent.h"
+#include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {
@@ -108,62 +109,17 @@ Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& y) {
   return y.cross(helper).normalized();
 }
 
-// Applies the acceptance rules of grasp_generator.h to one (contact, approach) pair.
-class GraspFilter {
+// The acceptance rules of grasp_generator.h, in the order GraspFilter checks them.
+enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kNotHoldable, kCount };
+
+// How many candidates each rule rejected, for the message when none is accepted.
+class RejectionTally {
  public:
-  GraspFilter(const World& world, int target_body, const GraspGeneratorOptions& o)
-      : rejected_(static_cast<int>(Rule::kCount), 0),
-        gripper_(world.robot(), world.group()),
-        closed_(gripper_.Capsules(0.0)),
-        solids_(SceneSolids(world)),
-        target_body_(target_body),
-        o_(o),
-        table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
-    for (const SceneSolid& s : solids_)
-      if (s.body == target_body_) parts_.push_back(&s);
-    MjDataPtr d = world.NewData();
-    mj_kinematics(world.model(), d.get());
-    centre_of_mass_ = Eigen::Vector3d(d->xipos + 3 * target_body_);
-    weight_n_ = world.model()->body_mass[target_body_] * -world.model()->opt.gravity[2];
-  }
-  const std::vector<const ConvexSolid*>& parts() const { return parts_; }
-  const GripperModel& gripper() const { return gripper_; }
-
-  bool Evaluate(const Family& f, const Contact& c, const Eigen::Vector3d& x, Rng& rng, Candidate* out) const {
-    double a0, a1;
-    if (!LineInterval(*f.part, c.m, c.y, &a0, &a1)) return Reject(Rule::kWidth);
-    double width = a1 - a0;
-    out->opening_m = Opening(width);
-    if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
-    const Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
-    Eigen::Matrix3d R;
-    R << x, c.y, x.cross(c.y);
-    std::vector<Capsule> capsules = gripper_.Capsules(0.5 * out->opening_m);
-    double lo, hi;
-    if (!DepthRange(*f.part, m, R, capsules, &lo, &hi)) return Reject(Rule::kDepth);
-    const double xc = rng.Uniform(lo, hi);
-    out->T_world_grasp = MakePose(m - xc * x, R);
-    double shift = 0.0;
-    if (!Supported(out->T_world_grasp, width, out->opening_m, &shift)) return Reject(Rule::kAntipodal);
-    if (shift != 0.0) {  // a finger rests on two supports beyond the contact line: re-centre and widen
-      width += std::abs(shift);
-      out->opening_m = Opening(width);
-      if (out->opening_m > o_.max_opening_m) return Reject(Rule::kWidth);
-      out->T_world_grasp.position += 0.5 * shift * c.y;
-      capsules = gripper_.Capsules(0.5 * out->opening_m);
-    }
-    if (!NothingBetweenPads(out->T_world_grasp, out->opening_m)) return Reject(Rule::kBetweenPads);
-    if (!GripperClear(out->T_world_grasp, capsules)) return Reject(Rule::kGraspCollision);
-    if (!GripperClear(StandoffPose(out->T_world_grasp, o_.standoff_m), closed_)) return Reject(Rule::kStandoffCollision);
-    if (!Holdable(out->T_world_grasp, width)) return Reject(Rule::kNotHoldable);
-    return true;
-  }
-
-  // Why candidates were rejected, for the message when none is accepted. The rules are checked in the
-  // order of Rule, so the last rule that rejected anything is where the candidates that came furthest
-  // failed: that is the reason to name (the early, geometric rules reject most samples of any object).
-  enum class Rule { kWidth, kDepth, kAntipodal, kBetweenPads, kGraspCollision, kStandoffCollision, kNotHoldable, kCount };
-  std::string RejectionSummary() const {
+  void Count(Rule rule) { ++rejected_[static_cast<int>(rule)]; }
+  // The rules are checked in the order of Rule, so the last rule that rejected anything is where the
+  // candidates that came furthest failed: that is the reason to name (the early, geometric rules reject
+  // most samples of any object).
+  std::string Summary() const {
     static const char* names[] = {"closing width exceeds the opening",
                                   "no depth keeps the pads on it and the gripper above the table",
                                   "not a stable parallel-jaw contact", "another body between the pads",
@@ -179,6 +135,62 @@ class GraspFilter {
     int n = 0;
     for (int r : rejected_) n += r;
     return n;
+  }
+
+ private:
+  std::vector<int> rejected_ = std::vector<int>(static_cast<int>(Rule::kCount), 0);
+};
+
+// Applies the acceptance rules to one (contact, approach) pair.
+class GraspFilter {
+ public:
+  GraspFilter(const World& world, int target_body, const GraspGeneratorOptions& o)
+      : gripper_(world.robot(), world.group()),
+        closed_(gripper_.Capsules(0.0)),
+        solids_(SceneSolids(world)),
+        target_body_(target_body),
+        o_(o),
+        table_height_(world.table_height_m()), min_height_(table_height_ + o.min_height_above_table_m) {
+    for (const SceneSolid& s : solids_)
+      if (s.body == target_body_) parts_.push_back(&s);
+    MjDataPtr d = world.NewData();
+    mj_kinematics(world.model(), d.get());
+    centre_of_mass_ = Eigen::Vector3d(d->xipos + 3 * target_body_);
+    weight_n_ = world.model()->body_mass[target_body_] * -world.model()->opt.gravity[2];
+  }
+  const std::vector<const ConvexSolid*>& parts() const { return parts_; }
+  const GripperModel& gripper() const { return gripper_; }
+
+  // The candidate in *out, or the rule that rejected it.
+  std::optional<Rule> Evaluate(const Family& f, const Contact& c, const Eigen::Vector3d& x, Rng& rng,
+                               Candidate* out) const {
+    double a0, a1;
+    if (!LineInterval(*f.part, c.m, c.y, &a0, &a1)) return Rule::kWidth;
+    double width = a1 - a0;
+    out->opening_m = Opening(width);
+    if (out->opening_m > o_.max_opening_m) return Rule::kWidth;
+    const Eigen::Vector3d m = c.m + 0.5 * (a0 + a1) * c.y;  // centred between the contacts
+    Eigen::Matrix3d R;
+    R << x, c.y, x.cross(c.y);
+    std::vector<Capsule> capsules = gripper_.Capsules(0.5 * out->opening_m);
+    double lo, hi;
+    if (!DepthRange(*f.part, m, R, capsules, &lo, &hi)) return Rule::kDepth;
+    const double xc = rng.Uniform(lo, hi);
+    out->T_world_grasp = MakePose(m - xc * x, R);
+    double shift = 0.0;
+    if (!Supported(out->T_world_grasp, width, out->opening_m, &shift)) return Rule::kAntipodal;
+    if (shift != 0.0) {  // a finger rests on two supports beyond the contact line: re-centre and widen
+      width += std::abs(shift);
+      out->opening_m = Opening(width);
+      if (out->opening_m > o_.max_opening_m) return Rule::kWidth;
+      out->T_world_grasp.position += 0.5 * shift * c.y;
+      capsules = gripper_.Capsules(0.5 * out->opening_m);
+    }
+    if (!NothingBetweenPads(out->T_world_grasp, out->opening_m)) return Rule::kBetweenPads;
+    if (!GripperClear(out->T_world_grasp, capsules)) return Rule::kGraspCollision;
+    if (!GripperClear(StandoffPose(out->T_world_grasp, o_.standoff_m), closed_)) return Rule::kStandoffCollision;
+    if (!Holdable(out->T_world_grasp, width)) return Rule::kNotHoldable;
+    return std::nullopt;
   }
 
  private:
@@ -319,11 +331,6 @@ class GraspFilter {
     return width + 2 * o_.min_clearance_m <= o_.max_opening_m ? o_.max_opening_m : preferred;
   }
 
-  bool Reject(Rule rule) const {
-    ++rejected_[static_cast<int>(rule)];
-    return false;
-  }
-
   // No table or other object inside the box swept by the closing pads.
   bool NothingBetweenPads(const Pose& T, double opening) const {
     const double hx = 0.5 * (gripper_.pad_x_max() - gripper_.pad_x_min());
@@ -355,7 +362,6 @@ class GraspFilter {
     return true;
   }
 
-  mutable std::vector<int> rejected_;  // per Rule
   GripperModel gripper_;
   std::vector<Capsule> closed_;  // fingers closed, as at the standoff
   std::vector<SceneSolid> solids_;
@@ -368,7 +374,7 @@ class GraspFilter {
 };
 
 std::vector<Candidate> SamplePool(const GraspFilter& eval, const std::vector<Family>& families,
-                                  const GraspGeneratorOptions& o) {
+                                  const GraspGeneratorOptions& o, RejectionTally* tally) {
   std::vector<Candidate> pool;
   if (families.empty()) return pool;
   Rng rng(o.seed);
@@ -380,7 +386,10 @@ std::vector<Candidate> SamplePool(const GraspFilter& eval, const std::vector<Fam
     const double theta0 = rng.Uniform(0, 2 * kPi / o.rolls);
     for (int j = 0; j < o.rolls && static_cast<int>(pool.size()) < target; ++j) {
       Candidate cand;
-      if (eval.Evaluate(f, c, UnitAround(e1, e2, theta0 + 2 * kPi * j / o.rolls), rng, &cand)) pool.push_back(cand);
+      if (const std::optional<Rule> rejected = eval.Evaluate(f, c, UnitAround(e1, e2, theta0 + 2 * kPi * j / o.rolls), rng, &cand))
+        tally->Count(*rejected);
+      else
+        pool.push_back(cand);
     }
   }
   return pool;
@@ -454,14 +463,15 @@ GraspSet GenerateGrasps(const World& world, const std::string& object, const Gra
     throw std::invalid_argument("grasp generator: contact depth range leaves the finger pads");
 
   const std::vector<Family> families = GraspFamilies(eval.parts(), o.max_opening_m - 2 * o.min_clearance_m);
-  const std::vector<Candidate> pool = SamplePool(eval, families, o);
+  RejectionTally tally;
+  const std::vector<Candidate> pool = SamplePool(eval, families, o, &tally);
   if (why_none && pool.empty()) {
     char opening[64];
     std::snprintf(opening, sizeof opening, "%.3f", o.max_opening_m);
     *why_none = families.empty() ? "every closing width of its parts exceeds the " + std::string(opening) +
                                        " m opening (less 2 x the minimum clearance)"
                                  : "no holdable grasp: the candidates that came furthest failed because: " +
-                                       eval.RejectionSummary();
+                                       tally.Summary();
   }
   GraspSet set;
   set.object = object;

@@ -18,7 +18,7 @@ std::string IkOptions::Validate() const {
   return "";
 }
 
-IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
+GraspIk::GraspIk(const World& world, const CollisionMargins& margins, const std::string& target_object,
                    const IkOptions& options)
     : world_(world), options_(options), pose_(world, options), kin_(world), collisions_(world, margins, target_object),
       site_(world.FrameSite(world.grasp_frame())), lower_(world.lower_limits()), upper_(world.upper_limits()) {
@@ -46,13 +46,13 @@ IkSolver::IkSolver(const World& world, const CollisionMargins& margins, const st
   shoulder_high_ = Eigen::Vector3d(d->xpos + 3 * shoulder);
 }
 
-bool IkSolver::OutOfReach(const Eigen::Vector3d& p) const {
+bool GraspIk::OutOfReach(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d s = shoulder_high_ - shoulder_low_;
   const double t = s.squaredNorm() > 0 ? std::clamp((p - shoulder_low_).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
   return (p - (shoulder_low_ + t * s)).norm() > reach_m_ + 1e-6;
 }
 
-std::string IkSolver::CollisionAt(const JointVector& q) {
+std::string GraspIk::CollisionAt(const JointVector& q) {
   if (!options_.check_collisions) return "";
   kin_.SetConfiguration(q);
   collisions_.Query(kin_, false, &pairs_);
@@ -66,7 +66,7 @@ std::string IkSolver::CollisionAt(const JointVector& q) {
          std::to_string(worst->safety_margin_m * 1000).substr(0, 5) + " mm)";
 }
 
-bool IkSolver::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_grasp, uint64_t seed_key,
+bool GraspIk::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_grasp, uint64_t seed_key,
                              PoseResult* best, std::string* failure) {
   std::mt19937_64 rng(SplitMix64(seed_key ^ 0x5bd1e995ULL));
   double best_distance = std::numeric_limits<double>::infinity();
@@ -92,7 +92,7 @@ bool IkSolver::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_
   return best_distance < std::numeric_limits<double>::infinity();
 }
 
-IkSolution IkSolver::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_standoff, double opening_m,
+IkSolution GraspIk::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_standoff, double opening_m,
                                 uint64_t seed_key) {
   IkSolution out;
   if (OutOfReach(T_world_grasp.position) || OutOfReach(T_world_standoff.position)) {

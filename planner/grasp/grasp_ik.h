@@ -42,11 +42,11 @@ struct IkSolution {
 };
 
 // One thread's grasp IK engine (owns a PoseIk and a Kinematics; the World is shared read-only).
-class IkSolver {
+class GraspIk {
  public:
   // `target_object` gets the gripper-target margin in the collision checks (may be empty). Throws
   // std::invalid_argument for invalid options or margins, or an unknown object.
-  IkSolver(const World& world, const CollisionMargins& margins, const std::string& target_object,
+  GraspIk(const World& world, const CollisionMargins& margins, const std::string& target_object,
            const IkOptions& options = {});
 
   using PoseResult = PoseIk::Result;

@@ -9,12 +9,12 @@ IkCache::IkCache(const World& world, const GraspSet& grasps, const CollisionMarg
                  uint64_t trial_seed)
     : world_(world), grasps_(grasps), margins_(margins), options_(options), trial_seed_(trial_seed),
       results_(grasps.grasps.size()) {
-  solvers_.push_back(std::make_unique<IkSolver>(world, margins, grasps.object, options));
+  solvers_.push_back(std::make_unique<GraspIk>(world, margins, grasps.object, options));
 }
 
 IkCache::~IkCache() = default;
 
-IkSolution IkCache::Compute(IkSolver& solver, int i) const {
+IkSolution IkCache::Compute(GraspIk& solver, int i) const {
   const uint64_t key = trial_seed_ * 0x100000001b3ULL ^ static_cast<uint64_t>(grasps_.grasps[i].index);
   return solver.SolveGrasp(grasps_.WorldGrasp(i), grasps_.WorldStandoff(i), grasps_.grasps[i].opening_m, key);
 }
@@ -37,7 +37,7 @@ void IkCache::Prefetch(const std::vector<int>& indices, WorkerPool& pool, int sl
   if (todo.empty()) return;
   slots = std::clamp(slots, 1, static_cast<int>(todo.size()));
   while (static_cast<int>(solvers_.size()) < slots)
-    solvers_.push_back(std::make_unique<IkSolver>(world_, margins_, grasps_.object, options_));
+    solvers_.push_back(std::make_unique<GraspIk>(world_, margins_, grasps_.object, options_));
   // Each result slot is written by exactly one item; the vector itself is never resized meanwhile.
   pool.ParallelFor(static_cast<int>(todo.size()), slots,
                    [&](int slot, int k) { results_[todo[k]] = Compute(*solvers_[slot], todo[k]); });

@@ -26,7 +26,7 @@ class IkCache {
 
   // IK of grasps.grasps[i] (0 <= i < size()); computed on first use. Throws std::out_of_range.
   const IkSolution& Get(int i);
-  // Computes the missing ones among `indices` on `pool`, with up to `slots` threads (each its own IkSolver,
+  // Computes the missing ones among `indices` on `pool`, with up to `slots` threads (each its own GraspIk,
   // kept for the next call).
   void Prefetch(const std::vector<int>& indices, WorkerPool& pool, int slots);
 
@@ -34,14 +34,14 @@ class IkCache {
   int size() const { return static_cast<int>(results_.size()); }
 
  private:
-  IkSolution Compute(IkSolver& solver, int i) const;
+  IkSolution Compute(GraspIk& solver, int i) const;
 
   const World& world_;
   const GraspSet& grasps_;
   CollisionMargins margins_;
   IkOptions options_;
   uint64_t trial_seed_;
-  std::vector<std::unique_ptr<IkSolver>> solvers_;  // [0]: Get's and Prefetch's caller's; one per slot
+  std::vector<std::unique_ptr<GraspIk>> solvers_;  // [0]: Get's and Prefetch's caller's; one per slot
   std::vector<std::optional<IkSolution>> results_;
   int computed_ = 0;
 };

@@ -60,7 +60,7 @@ void BM_IkPerCandidate(benchmark::State& state) {
   const GraspSet& set = Grasps(state.range(0));
   std::vector<double> ms;
   for (auto _ : state) {
-    IkSolver solver(SceneWorld(), CollisionMargins{}, set.object, IkOptions{});
+    GraspIk solver(SceneWorld(), CollisionMargins{}, set.object, IkOptions{});
     ms.clear();
     for (int i = 0; i < static_cast<int>(set.grasps.size()); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
