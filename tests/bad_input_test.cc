@@ -63,7 +63,7 @@ const char* kFk = "fk --joints 0.15,-1.1,1.4679,2.714,1.7095,-1.5708,1.37,0";
 
 TEST_F(BadInputTest, SceneNumbersThatAreNotFiniteOrHugeAreRefusedBeforeMuJoCo) {
   const std::string drill = "pos=\"0.431691162 0.160050693 0.7785\"";
-  for (const std::string& bad : {"nan", "inf"}) {
+  for (const std::string bad : {"nan", "inf"}) {
     WriteText(scene(), std::regex_replace(ReadText(std::string(SWITCHOPT_DATA_DIR) + "/scenes/scene_10.xml"), std::regex(drill),
                                           "pos=\"" + bad + " 0.16 0.7785\""));
     ExpectRefused(kFk, {"scene_10.xml", "035_power_drill", "'pos'", bad});
