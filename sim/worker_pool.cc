@@ -17,7 +17,7 @@ struct WorkerPool::Loop {
 };
 
 WorkerPool::WorkerPool(int threads)
-    : size_(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {
+    : size_(std::max(1, threads)) {
   for (int t = 1; t < size_; ++t) threads_.emplace_back([this] { WorkerMain(); });
 }
 

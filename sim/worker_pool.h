@@ -26,8 +26,8 @@ namespace switchopt {
 
 class WorkerPool {
  public:
-  // threads >= 1 participants in all: the caller plus threads - 1 background threads.
-  // threads <= 0: one per hardware thread.
+  // threads participants in all: the caller plus threads - 1 background threads (less than 1 is taken
+  // as 1; "0 = all cores" is the callers' to resolve, e.g. TrialOptions::ResolvedThreads).
   explicit WorkerPool(int threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
