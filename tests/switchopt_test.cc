@@ -158,20 +158,24 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
 }
 
 // Algorithm 1 line 21: after N_it iterations the SQP continues from the best snapshot of the whole run, on
-// its target, not from where the loop ended. Seed 1 ends its loop on another target than its best.
+// its target, not from where the loop ended. The subject: the first of a few runs whose loop ends on
+// another target than its best (which seeds do moves with the SQP's rounding; exploration makes such runs
+// common).
 TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
-  const TrialOptions o = Small("switchopt-noexplore", 1);
-  const TrialResult r = RunTrial(*world_, o);
-  ASSERT_EQ(r.termination.rfind("budget", 0), 0u) << r.termination;
-  ASSERT_GT(static_cast<int>(r.history.size()), o.switchopt.n_it);
-  const IterationRecord* best = &r.history.front();
-  for (int i = 0; i < o.switchopt.n_it; ++i)
-    if (r.history[i].merit < best->merit) best = &r.history[i];
-  const int last_loop_target = r.history[o.switchopt.n_it - 1].target;
-  ASSERT_NE(last_loop_target, best->target) << "seed 1 is known to end its loop away from its best target";
-  for (size_t i = o.switchopt.n_it; i < r.history.size(); ++i)
-    EXPECT_EQ(r.history[i].target, best->target) << "iteration " << r.history[i].iteration;
-  EXPECT_EQ(r.final_target, best->target);
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    const TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
+    const TrialResult r = RunTrial(*world_, o);
+    if (r.termination.rfind("budget", 0) != 0 || static_cast<int>(r.history.size()) <= o.switchopt.n_it) continue;
+    const IterationRecord* best = &r.history.front();
+    for (int i = 0; i < o.switchopt.n_it; ++i)
+      if (r.history[i].merit < best->merit) best = &r.history[i];
+    if (r.history[o.switchopt.n_it - 1].target == best->target) continue;
+    for (size_t i = o.switchopt.n_it; i < r.history.size(); ++i)
+      EXPECT_EQ(r.history[i].target, best->target) << "seed " << seed << " iteration " << r.history[i].iteration;
+    EXPECT_EQ(r.final_target, best->target) << "seed " << seed;
+    return;
+  }
+  FAIL() << "no run of seeds 0..11 ended its loop away from its best target";
 }
 
 // The solve summary accounts for every SQP step of a trial and survives result.json.
@@ -232,8 +236,9 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
 }
 
 // SwitchOptOptions::stop_when_settled: a run whose target converged to a successful merit, with no
-// decision switch possible, ends before N_it; without the rule, or when the merit cannot count as a
-// success, the run uses the whole budget.
+// decision switch possible, leaves its loop before N_it (fewer iterations than the same seed without the
+// rule: the total includes the refinement and path repair after the loop); without the rule, or when the
+// merit cannot count as a success, the run uses the whole budget.
 // Not every seed settles (a run may still need path repair at the budget): the first of a few that does
 // is the subject, and at least one must.
 TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
@@ -247,11 +252,12 @@ TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
   }
   ASSERT_TRUE(settled.success) << settled.termination;
   EXPECT_EQ(settled.termination.rfind("settled", 0), 0u) << settled.termination;
-  EXPECT_LT(settled.iterations, o.switchopt.n_it);
   o.switchopt.stop_when_settled = false;
   const TrialResult budget = RunTrial(*world_, o);
   EXPECT_EQ(budget.termination.rfind("budget", 0), 0u) << budget.termination;
   EXPECT_GT(budget.iterations, o.switchopt.n_it);
+  // Both runs refine and repair after their loops; the settled one left its loop early.
+  EXPECT_LT(settled.iterations, budget.iterations) << "seed " << o.seed;
   o.switchopt.stop_when_settled = true;
   o.success_merit = 1e-9;  // no merit counts as a success: nothing settles
   EXPECT_EQ(RunTrial(*world_, o).termination.rfind("budget", 0), 0u);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "planner/trajopt/affine_chain.h"
 #include "planner/trajopt/linearized_residuals.h"
 
 namespace switchopt {
@@ -70,16 +71,53 @@ std::string SqpOptions::Validate() const {
   return "";
 }
 
-// One convexification: the Ceres problem over waypoints 1..N-1 at the linearization point x0.
+// The convexified subproblem over waypoints 1..N-1, built once per solver: the Ceres problem, its parameter
+// blocks and its residual blocks (one LinearizedBlock per segment, blocks[k] on (x_{k-1}, x_k)) persist;
+// every Linearize() refills the blocks' rows in place at the new linearization point x0.
 struct SqpSolver::Subproblem {
+  explicit Subproblem(int n);
   ceres::Problem problem;
-  Trajectory x0, x;                       // x holds Ceres' parameter blocks
-  std::vector<JointVector> lower, upper;  // joint and finger bounds per waypoint
+  Trajectory x0, x;                       // x holds Ceres' parameter blocks (never resized)
+  std::vector<std::unique_ptr<LinearizedBlock>> blocks;  // [1..n-1]; [0] unused
+  std::vector<LinearizedBlock*> block_ptrs;              // the same, for AffineChain::Emit
+  AffineChain chain;                                     // the costs' rows, gathered before they are emitted
 };
 
 namespace {
 
-using Block = AffineResidual::Matrix;
+ceres::Problem::Options PersistentProblemOptions() {
+  ceres::Problem::Options o;
+  o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // the blocks belong to the Subproblem
+  return o;
+}
+
+}  // namespace
+
+SqpSolver::Subproblem::Subproblem(int n)
+    : problem(PersistentProblemOptions()),
+      x0(n, JointVector::Zero()),
+      x(n, JointVector::Zero()),
+      blocks(n),
+      block_ptrs(n, nullptr),
+      chain(n) {
+  for (int i = 1; i < n; ++i) problem.AddParameterBlock(x[i].data(), kDof);
+  for (int k = 1; k < n; ++k) {
+    blocks[k] = std::make_unique<LinearizedBlock>(/*two_waypoints=*/k >= 2);
+    block_ptrs[k] = blocks[k].get();
+    // Ceres checks the residual count when a block is added: one placeholder row until the first Linearize.
+    blocks[k]->Reset(x0[k - 1], x0[k], 1.0);
+    blocks[k]->AddHingeB(0.0, LinearizedBlock::RowVector::Zero());
+    blocks[k]->Finish();
+    if (k >= 2) problem.AddResidualBlock(blocks[k].get(), nullptr, x[k - 1].data(), x[k].data());
+    else problem.AddResidualBlock(blocks[k].get(), nullptr, x[k].data());
+  }
+}
+
+SqpSolver::~SqpSolver() = default;
+
+namespace {
+
+using Block = LinearizedBlock::Rows;
 
 Eigen::Matrix<double, kPoseRows, 1> PoseWeights(double w_pos, double w_rot) {
   Eigen::Matrix<double, kPoseRows, 1> w;
@@ -103,6 +141,7 @@ SqpSolver::SqpSolver(const World& world, const ProblemOptions& problem, const Sq
   if (const std::string e = problem.Validate(); !e.empty()) throw std::invalid_argument("problem options: " + e);
   if (const std::string e = options.Validate(); !e.empty()) throw std::invalid_argument("SQP options: " + e);
   ceres_options_ = SubproblemSolverOptions(options_);
+  sub_ = std::make_unique<Subproblem>(problem_.num_waypoints);
 }
 
 void SqpSolver::Init(const GraspTarget& target, const Trajectory& x0) {
@@ -117,12 +156,13 @@ void SqpSolver::Reset(const Trajectory& x) {
     throw std::invalid_argument("trajectory has " + std::to_string(x.size()) + " waypoints, expected " +
                                 std::to_string(problem_.num_waypoints));
   x_ = x;
+  lower_.assign(problem_.num_waypoints, JointVector::Zero());
+  upper_.assign(problem_.num_waypoints, JointVector::Zero());
   for (int i = 1; i < problem_.num_waypoints; ++i) {  // q_0 is the fixed start: never clamped or moved
-    JointVector lo, hi;
-    WaypointBounds(problem_, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &lo, &hi);
+    WaypointBounds(problem_, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &lower_[i], &upper_[i]);
     for (int k = 0; k < kDof; ++k)
       if (!std::isfinite(x_[i][k])) throw std::invalid_argument("trajectory contains a non-finite joint value");
-    x_[i] = x_[i].cwiseMax(lo).cwiseMin(hi);
+    x_[i] = x_[i].cwiseMax(lower_[i]).cwiseMin(upper_[i]);
   }
   trust_box_ = options_.initial_trust_box;
   penalty_ = options_.initial_penalty;
@@ -136,7 +176,9 @@ void SqpSolver::Reset(const Trajectory& x) {
 
 MeritTerms SqpSolver::TimedEvaluate(const Trajectory& x) {
   const Clock::time_point t0 = Clock::now();
-  MeritTerms t = evaluator_.Evaluate(x, target_);
+  // With the gradients: most evaluated trajectories are accepted and linearized next, and computing the
+  // Jacobians while each configuration is set saves setting it again in Linearize.
+  MeritTerms t = evaluator_.Evaluate(x, target_, /*with_gradients=*/true);
   statistics_.evaluate_ms += MsSince(t0);
   return t;
 }
@@ -160,25 +202,17 @@ void SqpSolver::UpdateBest() {
   if (terms_.merit() < best_.terms.merit()) best_ = Snapshot{x_, target_, terms_, steps_};
 }
 
-std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
+void SqpSolver::Linearize() {
   const ProblemOptions& o = problem_;
   const int n = o.num_waypoints, sw = o.standoff_waypoint();
-  auto sub = std::make_unique<Subproblem>();
-  sub->x0 = x_;
-  sub->x = x_;
+  Subproblem& sub = *sub_;
+  sub.x0 = x_;
+  sub.x[0] = x_[0];  // not a parameter block: copied into every solution as is
   std::vector<const WaypointState*> s(n);
   for (int i = 0; i < n; ++i) s[i] = &evaluator_.Waypoint(i, x_[i], /*with_gradients=*/true);
-  for (int i = 1; i < n; ++i) sub->problem.AddParameterBlock(sub->x[i].data(), kDof);
+  const double hinge_scale = std::sqrt(2.0 * penalty_);
+  for (int k = 1; k < n; ++k) sub.blocks[k]->Reset(x_[k - 1], x_[k], hinge_scale);
 
-  auto add = [&](Eigen::VectorXd r0, std::vector<Block> blocks, std::vector<int> wps) {
-    std::vector<JointVector> x0;
-    std::vector<double*> params;
-    for (int w : wps) {
-      x0.push_back(sub->x0[w]);
-      params.push_back(sub->x[w].data());
-    }
-    sub->problem.AddResidualBlock(new AffineResidual(std::move(r0), std::move(blocks), std::move(x0)), nullptr, params);
-  };
   const double sv = std::sqrt(2.0 * o.w_velocity);
   const Eigen::Matrix<double, kPoseRows, 1> wc_diag = PoseWeights(o.w_cartesian_pos, o.w_cartesian_rot);
   const auto wc = wc_diag.asDiagonal();
@@ -186,60 +220,53 @@ std::unique_ptr<SqpSolver::Subproblem> SqpSolver::Linearize() {
   std::vector<Block> A(n);
   for (int i = 1; i < n; ++i) A[i] = wc * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian);
   const Block I = sv * Block::Identity(kDof, kDof);
-  for (int i = 1; i < n; ++i) {
+  AffineChain& chain = sub.chain;
+  chain.Clear();
+  for (int i = 1; i < n; ++i) {  // segment (i - 1, i): velocity and Cartesian smoothness
     const Eigen::VectorXd r0v = sv * (x_[i] - x_[i - 1]);
     const Eigen::VectorXd r0c = wc * ComputePoseResidual(s[i]->T_world_grasp, s[i - 1]->T_world_grasp);
     if (i == 1) {  // q_0 is constant
-      add(r0v, {I}, {1});
-      add(r0c, {A[1]}, {1});
+      chain.AddB(1, r0v, I);
+      chain.AddB(1, r0c, A[1]);
     } else {
-      add(r0v, {I, Block(-I)}, {i, i - 1});
-      add(r0c, {A[i], Block(-A[i - 1])}, {i, i - 1});
+      chain.Add(i, r0v, -I, I);
+      chain.Add(i, r0c, -A[i - 1], A[i]);
     }
   }
   auto add_pose = [&](int i, const Pose& T_target, double w_pos, double w_rot) {
     const Eigen::Matrix<double, kPoseRows, 1> w_diag = PoseWeights(w_pos, w_rot);
     const auto w = w_diag.asDiagonal();
-    add(w * ComputePoseResidual(s[i]->T_world_grasp, T_target), {Block(w * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian))}, {i});
+    chain.AddB(i, w * ComputePoseResidual(s[i]->T_world_grasp, T_target),
+               Block(w * ComputePoseResidualJacobian(s[i]->T_world_grasp, s[i]->jacobian)));
   };
   add_pose(n - 1, target_.T_world_grasp, o.w_goal_pos, o.w_goal_rot);
   add_pose(sw, target_.T_world_standoff, o.w_standoff_pos, o.w_standoff_rot);
+  chain.Emit(/*compress=*/true, sub.block_ptrs);
 
-  for (int i = 1; i < n; ++i) {
-    for (const ContactPair& p : s[i]->contacts) {
-      sub->problem.AddResidualBlock(
-          new HingeResidual(p.safety_margin_m - p.distance_m, p.gradient, x_[i], std::sqrt(2.0 * penalty_)), nullptr,
-          sub->x[i].data());
-    }
-  }
+  for (int i = 1; i < n; ++i)
+    for (const ContactPair& p : s[i]->contacts) sub.blocks[i]->AddHingeB(p.safety_margin_m - p.distance_m, p.gradient);
   const auto& samples = evaluator_.segment_samples();
   for (size_t k = 0; k < samples.size(); ++k) {
     const int i = samples[k].segment;
     const double t = samples[k].t;
     const JointVector q = TrajectoryEvaluator::SampleConfiguration(x_, i, t);
     for (const ContactPair& p : evaluator_.Sample(k, q, /*with_gradients=*/true).contacts) {
-      const double c = p.safety_margin_m - p.distance_m, scale = std::sqrt(2.0 * penalty_);
-      if (i == 0) {  // q_0 is constant: the sample moves with x_1 at rate t
-        sub->problem.AddResidualBlock(new HingeResidual(c, t * p.gradient, x_[1], scale), nullptr, sub->x[1].data());
-      } else {
-        sub->problem.AddResidualBlock(new SegmentHingeResidual(c, p.gradient, t, x_[i], x_[i + 1], scale), nullptr,
-                                      sub->x[i].data(), sub->x[i + 1].data());
-      }
+      const double c = p.safety_margin_m - p.distance_m;
+      // The sample moves by (1 - t) dx_i + t dx_{i+1}; q_0 is constant.
+      if (i == 0) sub.blocks[1]->AddHingeB(c, t * p.gradient);
+      else sub.blocks[i + 1]->AddHinge(c, (1.0 - t) * p.gradient, t * p.gradient);
     }
   }
-  sub->lower.resize(n);
-  sub->upper.resize(n);
-  for (int i = 1; i < n; ++i)
-    WaypointBounds(o, world_.lower_limits(), world_.upper_limits(), target_.opening_m, i, &sub->lower[i], &sub->upper[i]);
-  return sub;
+  for (int k = 1; k < n; ++k) sub.blocks[k]->Finish();
 }
 
-double SqpSolver::SolveSubproblem(Subproblem* sub, Trajectory* x_new) {
+double SqpSolver::SolveSubproblem(Trajectory* x_new) {
+  Subproblem* sub = sub_.get();
   for (int i = 1; i < problem_.num_waypoints; ++i) {
     sub->x[i] = sub->x0[i];
     for (int k = 0; k < kDof; ++k) {
-      sub->problem.SetParameterLowerBound(sub->x[i].data(), k, std::max(sub->lower[i][k], sub->x0[i][k] - trust_box_));
-      sub->problem.SetParameterUpperBound(sub->x[i].data(), k, std::min(sub->upper[i][k], sub->x0[i][k] + trust_box_));
+      sub->problem.SetParameterLowerBound(sub->x[i].data(), k, std::max(lower_[i][k], sub->x0[i][k] - trust_box_));
+      sub->problem.SetParameterUpperBound(sub->x[i].data(), k, std::min(upper_[i][k], sub->x0[i][k] + trust_box_));
     }
   }
   ceres::Solver::Summary summary;
@@ -282,12 +309,12 @@ StepResult SqpSolver::Step() {
   ++steps_;
   ++statistics_.steps;
   const Clock::time_point t0 = Clock::now();
-  std::unique_ptr<Subproblem> sub = Linearize();
+  Linearize();
   statistics_.linearize_ms += MsSince(t0);
   const double phi_old = Phi(terms_);
   for (int solves = 1;; ++solves) {
     Trajectory x_new;
-    const double approx_improve = SolveSubproblem(sub.get(), &x_new);
+    const double approx_improve = SolveSubproblem(&x_new);
     const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
     if (approx_improve < min_improve) {
       // A failed Ceres solve predicts nothing: it ends the convexification like no predicted improvement,

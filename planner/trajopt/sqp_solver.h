@@ -94,6 +94,7 @@ class SqpSolver {
  public:
   SqpSolver(const World& world, const ProblemOptions& problem, const SqpOptions& options,
             const std::string& target_object);
+  ~SqpSolver();
 
   // Starts at x0 toward target: trust box and penalty reset, merit evaluated, best snapshot = x0.
   void Init(const GraspTarget& target, const Trajectory& x0);
@@ -126,9 +127,11 @@ class SqpSolver {
   struct Subproblem;
   void Reset(const Trajectory& x);
   double Phi(const MeritTerms& t) const { return t.cost.total() + penalty_ * t.violation_l2 * t.violation_l2; }
-  std::unique_ptr<Subproblem> Linearize();
-  // Returns the model's predicted improvement (0 when Ceres failed, with subproblem_failure_ set).
-  double SolveSubproblem(Subproblem* sub, Trajectory* x_new);
+  // Refills the subproblem at x_ (the current trajectory).
+  void Linearize();
+  // Solves the subproblem inside the trust box: returns the model's predicted improvement (0 when Ceres
+  // failed, with subproblem_failure_ set).
+  double SolveSubproblem(Trajectory* x_new);
   MeritTerms TimedEvaluate(const Trajectory& x);
   // `why`: what ended the convexification, for convergence_message().
   void OnConvexificationConverged(const std::string& why);
@@ -140,7 +143,9 @@ class SqpSolver {
   SqpOptions options_;
   ceres::Solver::Options ceres_options_;  // from options_, once
   TrajectoryEvaluator evaluator_;
+  std::unique_ptr<Subproblem> sub_;       // built once, refilled by every Linearize
   GraspTarget target_;
+  std::vector<JointVector> lower_, upper_;  // joint and finger bounds per waypoint for target_ (set by Reset)
   Trajectory x_;
   MeritTerms terms_;
   Snapshot best_;

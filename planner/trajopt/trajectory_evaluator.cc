@@ -59,13 +59,13 @@ const WaypointState& TrajectoryEvaluator::Cached(WaypointState* state, const Joi
   return s;
 }
 
-CostBreakdown TrajectoryEvaluator::Costs(const Trajectory& x, const GraspTarget& target) {
+CostBreakdown TrajectoryEvaluator::Costs(const Trajectory& x, const GraspTarget& target, bool with_gradients) {
   const ProblemOptions& o = options_;
   CostBreakdown c;
   for (int i = 1; i < o.num_waypoints; ++i) {
     c.velocity += o.w_velocity * (x[i] - x[i - 1]).squaredNorm();
-    const Pose& a = Waypoint(i - 1, x[i - 1], false).T_world_grasp;
-    const Pose& b = Waypoint(i, x[i], false).T_world_grasp;
+    const Pose& a = Waypoint(i - 1, x[i - 1], with_gradients).T_world_grasp;
+    const Pose& b = Waypoint(i, x[i], with_gradients).T_world_grasp;
     c.cartesian += WeightedPoseCost(ComputePoseResidual(b, a), o.w_cartesian_pos, o.w_cartesian_rot);
   }
   const int last = o.num_waypoints - 1, sw = o.standoff_waypoint();
@@ -76,12 +76,12 @@ CostBreakdown TrajectoryEvaluator::Costs(const Trajectory& x, const GraspTarget&
   return c;
 }
 
-MeritTerms TrajectoryEvaluator::Evaluate(const Trajectory& x, const GraspTarget& target) {
+MeritTerms TrajectoryEvaluator::Evaluate(const Trajectory& x, const GraspTarget& target, bool with_gradients) {
   if (static_cast<int>(x.size()) != options_.num_waypoints)
     throw std::invalid_argument("trajectory has " + std::to_string(x.size()) + " waypoints, the problem " +
                                 std::to_string(options_.num_waypoints));
   MeritTerms t;
-  t.cost = Costs(x, target);
+  t.cost = Costs(x, target, with_gradients);
   double sum_sq = 0;
   t.min_distance_m = options_.query_distance_m;
   auto add = [&](const WaypointState& s) {
@@ -93,9 +93,9 @@ MeritTerms TrajectoryEvaluator::Evaluate(const Trajectory& x, const GraspTarget&
       t.min_distance_m = std::min(t.min_distance_m, p.distance_m);
     }
   };
-  for (int i = 0; i < options_.num_waypoints; ++i) add(Waypoint(i, x[i], false));
+  for (int i = 0; i < options_.num_waypoints; ++i) add(Waypoint(i, x[i], with_gradients));
   for (size_t k = 0; k < samples_.size(); ++k)
-    add(Sample(k, SampleConfiguration(x, samples_[k].segment, samples_[k].t), false));
+    add(Sample(k, SampleConfiguration(x, samples_[k].segment, samples_[k].t), with_gradients));
   t.violation_l2 = std::sqrt(sum_sq);
   return t;
 }

@@ -65,9 +65,11 @@ class TrajectoryEvaluator {
   static JointVector SampleConfiguration(const Trajectory& x, int segment, double t) {
     return (1.0 - t) * x[segment] + t * x[segment + 1];
   }
-  MeritTerms Evaluate(const Trajectory& x, const GraspTarget& target);
+  // `with_gradients`: also compute (and cache) the Jacobians and distance gradients a linearization at x
+  // needs, while each configuration is set anyway (the merit does not depend on them).
+  MeritTerms Evaluate(const Trajectory& x, const GraspTarget& target, bool with_gradients = false);
   // Costs only (no collision queries), for callers that know the distances already.
-  CostBreakdown Costs(const Trajectory& x, const GraspTarget& target);
+  CostBreakdown Costs(const Trajectory& x, const GraspTarget& target, bool with_gradients = false);
 
   const ProblemOptions& options() const { return options_; }
   const World& world() const { return world_; }

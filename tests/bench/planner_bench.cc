@@ -2,6 +2,7 @@
 // medians Google Benchmark measures (--benchmark_repetitions=N --benchmark_report_aggregates_only=true).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/strategy/candidate_evaluator.h"
@@ -196,6 +197,7 @@ void BM_SqpStep(benchmark::State& state) {
       InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff, ik.Get(c).q_grasp, target.opening_m);
   SqpSolver solver(world, problem, SqpOptions{}, "035_power_drill");
   solver.Init(target, seed);
+  const SqpStatistics before = solver.statistics();
   for (auto _ : state) {
     if (solver.Step().converged) {
       state.PauseTiming();
@@ -203,6 +205,13 @@ void BM_SqpStep(benchmark::State& state) {
       state.ResumeTiming();
     }
   }
+  // Where a step's time goes (wall clock per step, ms; the re-initializations' exact merits included).
+  const SqpStatistics d = solver.statistics().Since(before);
+  const double steps = std::max(1, d.steps);
+  state.counters["linearize_ms"] = d.linearize_ms / steps;
+  state.counters["subproblem_ms"] = d.subproblem_ms / steps;
+  state.counters["evaluate_ms"] = d.evaluate_ms / steps;
+  state.counters["solves_per_step"] = d.subproblem_solves / steps;
 }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
 
