@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <random>
 
 #include "planner/trajopt/linearized_residuals.h"
+#include "planner/trajopt/trajectory.h"
 
 namespace switchopt {
 namespace {
@@ -123,6 +126,100 @@ TEST(LinearizedBlock, OneWaypointBlockAndRefill) {
   ASSERT_EQ(f.num_residuals(), 1);
   ASSERT_TRUE(f.Evaluate(p, r.data(), nullptr));
   EXPECT_EQ(r[0], 0.0);
+}
+
+
+// One chain of waypoints 1..n-1 (waypoint 0 constant) as SqpSolver builds it: one LinearizedBlock per
+// segment, block k on (x_{k-1}, x_k), block 1 on x_1 alone. FillChain writes one random linearization
+// (x0, affine rows, and a number of hinges that depends on `round`, so the active set changes between
+// rounds, some blocks with none) and returns x0.
+struct Chain {
+  explicit Chain(int n) : x(n, JointVector::Zero()) {
+    for (int k = 0; k < n; ++k) blocks.push_back(std::make_unique<LinearizedBlock>(/*two_waypoints=*/k >= 2));
+  }
+  void AddTo(ceres::Problem* p) {
+    for (size_t i = 1; i < x.size(); ++i) p->AddParameterBlock(x[i].data(), kDof);
+    for (size_t k = 1; k < x.size(); ++k) {
+      if (k >= 2) p->AddResidualBlock(blocks[k].get(), nullptr, x[k - 1].data(), x[k].data());
+      else p->AddResidualBlock(blocks[k].get(), nullptr, x[k].data());
+    }
+  }
+  std::vector<std::unique_ptr<LinearizedBlock>> blocks;
+  Trajectory x;
+};
+
+Trajectory FillChain(Chain* chain, int round) {
+  std::mt19937_64 rng(100 + round);
+  const int n = static_cast<int>(chain->x.size());
+  Trajectory x0(n);
+  for (JointVector& q : x0) q = RandomJoints(rng, 1.0);
+  for (int k = 1; k < n; ++k) {
+    LinearizedBlock& b = *chain->blocks[k];
+    b.Reset(x0[k - 1], x0[k], /*hinge_scale=*/std::sqrt(2.0 * 100.0));
+    // From rng (Eigen's Random draws from std::rand: not reproducible per round).
+    LinearizedBlock::Rows A(kDof, kDof), B(kDof, kDof);
+    for (int j = 0; j < kDof; ++j) {
+      A.row(j) = RandomJoints(rng, 1.0).transpose();
+      B.row(j) = RandomJoints(rng, 1.0).transpose();
+    }
+    const Eigen::VectorXd r0 = RandomJoints(rng, 1.0);
+    if (b.two_waypoints()) b.AddAffine(r0, A, B);
+    else b.AddAffineB(r0, B);
+    const int hinges = (round * 5 + k * 3) % 7;  // 0..6, a different count per block and round
+    for (int h = 0; h < hinges; ++h) {
+      const double c = std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
+      const RowVector g_a = RandomJoints(rng, 1.0).transpose(), g_b = RandomJoints(rng, 1.0).transpose();
+      if (b.two_waypoints() && h % 2 == 0) b.AddHinge(c, g_a, g_b);
+      else b.AddHingeB(c, g_b);
+    }
+    b.Finish();
+  }
+  return x0;
+}
+
+// Solves the chain's problem from x0 inside the box |x - x0| <= box; returns Ceres' final cost.
+double SolveChain(ceres::Problem* p, Chain* chain, const Trajectory& x0, double box) {
+  for (size_t i = 1; i < x0.size(); ++i) {
+    chain->x[i] = x0[i];
+    for (int k = 0; k < kDof; ++k) {
+      p->SetParameterLowerBound(chain->x[i].data(), k, x0[i][k] - box);
+      p->SetParameterUpperBound(chain->x[i].data(), k, x0[i][k] + box);
+    }
+  }
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.max_num_iterations = 6;  // SqpSolver's default: solves stopped early must agree too
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, p, &summary);
+  EXPECT_NE(summary.termination_type, ceres::FAILURE) << summary.message;
+  return summary.final_cost;
+}
+
+// SqpSolver keeps one Ceres problem and refills its blocks in place, with a number of rows that changes at
+// every linearization (collision pairs come and go) and new trust-box bounds: every solve must give what a
+// problem built afresh from the same rows gives (Ceres must read the new row counts and bounds each time).
+TEST(LinearizedBlock, PersistentProblemSolvesLikeAFreshOneAsRowCountsChange) {
+  const int n = 6;
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  Chain persistent(n);
+  FillChain(&persistent, 0);
+  ceres::Problem problem(po);
+  persistent.AddTo(&problem);
+  for (int round = 0; round < 8; ++round) {
+    const double box = 0.02 * (1 + round % 3);
+    const Trajectory x0 = FillChain(&persistent, round);
+    const double cost = SolveChain(&problem, &persistent, x0, box);
+    Chain fresh(n);
+    FillChain(&fresh, round);
+    ceres::Problem fresh_problem(po);
+    fresh.AddTo(&fresh_problem);
+    const double fresh_cost = SolveChain(&fresh_problem, &fresh, x0, box);
+    EXPECT_NEAR(cost, fresh_cost, 1e-9 * (1 + fresh_cost)) << "round " << round;
+    for (int i = 1; i < n; ++i)
+      EXPECT_LT((persistent.x[i] - fresh.x[i]).cwiseAbs().maxCoeff(), 1e-9) << "round " << round << " waypoint " << i;
+  }
 }
 
 }  // namespace
