@@ -36,6 +36,37 @@ void TrialRecorder::OnSwitch(int from, int to, const std::string& kind) {
   switches_.push_back({iteration_, from, to, kind});
 }
 
+void TrialRecorder::Append(const TrialRecorder& part) {
+  for (IterationRecord h : part.history_) {
+    h.iteration += iteration_;
+    history_.push_back(h);
+  }
+  for (SwitchRecord s : part.switches_) {
+    s.iteration += iteration_;
+    switches_.push_back(s);
+  }
+  if (part.has_best_ && (!has_best_ || part.best_.terms.merit() < best_.terms.merit())) {
+    best_ = part.best_;
+    best_.step += iteration_;
+    has_best_ = true;
+    time_to_best_ms_ = part.time_to_best_ms_;
+  }
+  iteration_ += part.iteration_;
+}
+
+SqpStatistics SumOf(SqpStatistics a, const SqpStatistics& b) {
+  a.steps += b.steps;
+  a.accepted_steps += b.accepted_steps;
+  a.rejected_steps += b.rejected_steps;
+  a.subproblem_solves += b.subproblem_solves;
+  a.subproblem_failures += b.subproblem_failures;
+  a.penalty_increases += b.penalty_increases;
+  a.linearize_ms += b.linearize_ms;
+  a.subproblem_ms += b.subproblem_ms;
+  a.evaluate_ms += b.evaluate_ms;
+  return a;
+}
+
 GraspTarget TrialContext::Target(int candidate) const {
   GraspTarget t;
   t.index = grasps.grasps.at(candidate).index;

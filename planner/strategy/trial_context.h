@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -44,6 +45,14 @@ class TrialRecorder {
   void ResetBest(const SqpSolver& solver);
   // Throws TrialStopped if the stop flag is set.
   void ThrowIfStopped() const;
+  // An empty recorder on the same clock and stop flag: for work recorded apart (e.g. on another thread)
+  // and appended later.
+  TrialRecorder Part() const { return TrialRecorder(start_, stop_); }
+  // Appends `part` as if its steps had been recorded here, after this recorder's: its iterations (history
+  // and switches) are renumbered to follow this one's, and its best replaces this one's only when
+  // strictly lower (keeping its own time_to_best_ms), which is the best that recording each of its states
+  // here in turn would have kept. Its history rows keep their wall_ms.
+  void Append(const TrialRecorder& part);
 
  private:
   std::chrono::steady_clock::time_point start_;
@@ -55,6 +64,9 @@ class TrialRecorder {
   std::vector<IterationRecord> history_;
   std::vector<SwitchRecord> switches_;
 };
+
+// The counters and times of two solvers' work together.
+SqpStatistics SumOf(SqpStatistics a, const SqpStatistics& b);
 
 struct TrialContext {
   const World& world;
@@ -70,6 +82,11 @@ struct TrialContext {
   int candidate_evaluations = 0;     // exact merit evaluations of rebuilt candidates
   int decision_points = 0;           // iterations at which candidates were scored
   double candidate_eval_ms = 0;      // wall time spent scoring candidates (IK prefetch included)
+  // SQP work a strategy did on solvers of its own besides `solver` (Multi-Goal's per-worker solvers):
+  // the trial's solve summary adds it to solver.statistics(), and takes the strategy's last solve from
+  // last_solve when set (its last solve may have run on another solver) instead of solver.last_solve().
+  SqpStatistics other_solvers{};
+  std::optional<SolveSummary> last_solve{};
 
   GraspTarget Target(int candidate) const;
   // The paper's seed: start -> standoff IK -> grasp IK. The candidate must be reachable.

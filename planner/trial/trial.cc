@@ -91,6 +91,13 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
   r->joint_turning_rad = metrics.joint_turning_rad;
 }
 
+// The trial's solve summary: every solver's counters, and the last solve (a path repair's when one ran,
+// it runs on ctx.solver; else the strategy's).
+SolveRecord SolveRecordOf(const TrialContext& ctx, bool repaired) {
+  const SolveSummary& last = !repaired && ctx.last_solve ? *ctx.last_solve : ctx.solver.last_solve();
+  return {last.termination, last.message, SumOf(ctx.solver.statistics(), ctx.other_solvers)};
+}
+
 }  // namespace
 
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
@@ -148,15 +155,15 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
   r.initial_trajectory = ctx.Seed(order.front());
   const std::unique_ptr<Strategy> strategy = MakeStrategy(options.method);
   r.termination = strategy->Run(ctx);
-  if (const int rounds = strategy->RepairsPath() ? RepairPath(options, recorder, solver) : 0; rounds > 0)
-    r.termination += "+repair" + std::to_string(rounds);
+  const int rounds = strategy->RepairsPath() ? RepairPath(options, recorder, solver) : 0;
+  if (rounds > 0) r.termination += "+repair" + std::to_string(rounds);
   r.time_to_finish_ms = recorder.ElapsedMs();
   r.reachable_checked = ik.computed();
   r.decision_points = ctx.decision_points;
   r.candidate_evaluations = ctx.candidate_evaluations;
   r.candidate_eval_ms = ctx.candidate_eval_ms;
   if (const auto* peer = dynamic_cast<const OmplPeerStrategy*>(strategy.get())) r.ompl = peer->record();
-  r.solve = {solver.last_solve().termination, solver.last_solve().message, solver.statistics()};
+  r.solve = SolveRecordOf(ctx, rounds > 0);
   FillOutcome(options, recorder, solver, &r);
   return r;
 }
