@@ -27,7 +27,12 @@ class SingleGoalStrategy : public Strategy {
 };
 
 // Multi-Goal TrajOpt (random sequential): at stagnation, restart from scratch toward the next reachable
-// candidate of the seeded order, until every candidate has been tried; the best result is kept.
+// candidate of the seeded order, until every candidate has been tried; the best result is kept. The
+// targets share nothing, so with ctx.threads() > 1 they are solved concurrently (one SqpSolver per
+// worker of ctx.pool, every IK computed first) and recorded in the seeded order afterwards: the same
+// steps, switches, best and solve counters as one thread gives. time_to_best_ms is then the wall time
+// at which the final best state was computed (a later target's may be computed before an earlier one
+// ends), and the history's wall_ms need not increase from one target to the next.
 class MultiGoalStrategy : public Strategy {
  public:
   std::string Run(TrialContext& ctx) override;
