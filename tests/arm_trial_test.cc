@@ -98,6 +98,28 @@ TEST(ArmScheduleTest, ConcurrentArmsOverlap) {
   EXPECT_LT(AnswerKnownMs(out), 300.0);
 }
 
+// In turn (a method whose own work spreads over threads, Strategy::SpreadsOverThreads), two threads:
+// each arm gets both threads, one after the other; under "ranked" a first arm that is enough means the
+// second never starts.
+TEST(ArmScheduleTest, InTurnEachArmGetsEveryThread) {
+  FakeArms fake{{{120, true, 0.02}, {200, true, 0.01}}};
+  WorkerPool pool(2);
+  std::vector<int> threads_of(2, 0);
+  const ArmRun run = [&](int k, const std::atomic<bool>* stop, int t) {
+    threads_of[k] = t;
+    return fake(k, stop, t);
+  };
+  std::vector<ArmOutcome> out = ScheduleArms(2, "all", 0.03, 2, pool, run, true);
+  ASSERT_EQ(out[1].status, kArmPlanned);
+  EXPECT_EQ(threads_of, (std::vector<int>{2, 2}));
+  EXPECT_GE(out[1].start_ms, 120.0);
+  EXPECT_GE(AnswerKnownMs(out), 320.0);
+  out = ScheduleArms(2, "ranked", 0.03, 2, pool, run, true);
+  EXPECT_EQ(fake.started[1], 1) << "the second arm did not start again";
+  EXPECT_EQ(out[1].status, kArmNotNeeded);
+  EXPECT_EQ(out[1].own_ms, 0.0);
+}
+
 // Rule "ranked", one thread: the first arm succeeded, so the second never starts; the answer is known
 // when the first ends.
 TEST(ArmScheduleTest, RankedSkipsTheSecondArmAfterASuccess) {

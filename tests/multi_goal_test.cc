@@ -5,6 +5,7 @@
 
 #include <set>
 
+#include "planner/trial/arm_trial.h"
 #include "planner/trial/trial.h"
 
 namespace switchopt {
@@ -112,6 +113,33 @@ TEST_F(MultiGoalTest, OneRunPerTargetAndTheBestIsTheLowestStateAtItsTime) {
     if (r.best_merit == lowest->merit) {
       EXPECT_EQ(r.final_target, lowest->target) << threads;
       EXPECT_NEAR(r.time_to_best_ms, lowest->wall_ms, 1.0) << threads;  // the step's clock reading, then the best's
+    }
+  }
+}
+
+// Both arms, two threads: Multi-Goal runs its arms in turn, each on both threads (Strategy::
+// SpreadsOverThreads), so a ranked second arm that is not needed never starts, and the answer is the
+// one-thread trial's.
+TEST_F(MultiGoalTest, BothArmsRunInTurnOnAllThreads) {
+  const TrialWorlds worlds(10, "both", ProblemOptions{}.query_distance_m);
+  TrialOptions o = Small(1);
+  o.arm = "both";
+  o.arm_enough_merit = o.success_merit;  // any success is enough
+  const TrialResult one = RunArmTrial(worlds, o);
+  o.threads = 2;
+  const TrialResult two = RunArmTrial(worlds, o);
+  ASSERT_TRUE(one.success) << "the test needs a first arm that is enough";
+  ASSERT_EQ(two.arms.size(), 2u);
+  EXPECT_EQ(two.arm, one.arm);
+  EXPECT_EQ(two.best_merit, one.best_merit);
+  EXPECT_EQ(two.trajectory, one.trajectory);
+  EXPECT_EQ(two.iterations, one.iterations);
+  for (const ArmSummary& a : two.arms) {
+    if (a.rank == 0) {
+      EXPECT_EQ(a.status, kArmPlanned);
+    } else {
+      EXPECT_EQ(a.status, kArmNotNeeded);
+      EXPECT_EQ(a.time_to_finish_ms, 0.0) << "the second arm started beside the first";
     }
   }
 }

@@ -18,6 +18,9 @@ class Strategy {
   // Whether the trial's path repair (TrialOptions::repair_rounds, SQP steps) may continue from the answer:
   // not for the sampling-based peers, whose answer is the planner's own.
   virtual bool RepairsPath() const { return true; }
+  // Whether the method's own work spreads over the trial's threads (independent solves): then a dual-arm
+  // trial runs its arms in turn with all threads each rather than at once on half each (arm_schedule.h).
+  virtual bool SpreadsOverThreads() const { return false; }
 };
 
 // Single-Goal TrajOpt: the initial target, optimized until stagnation.
@@ -36,6 +39,7 @@ class SingleGoalStrategy : public Strategy {
 class MultiGoalStrategy : public Strategy {
  public:
   std::string Run(TrialContext& ctx) override;
+  bool SpreadsOverThreads() const override { return true; }
 };
 
 }  // namespace switchopt

@@ -41,9 +41,9 @@ void RunArm(const ArmRun& run, int k, const std::atomic<bool>* stop, int threads
 }  // namespace
 
 std::vector<ArmOutcome> ScheduleArms(int count, const std::string& rule, double enough_merit, int threads,
-                                     WorkerPool& pool, const ArmRun& run) {
+                                     WorkerPool& pool, const ArmRun& run, bool in_turn) {
   const bool ranked = rule == "ranked";
-  const bool concurrent = count > 1 && threads >= 2;
+  const bool concurrent = count > 1 && threads >= 2 && !in_turn;
   const int per_arm_threads = concurrent ? std::max(1, threads / count) : threads;
   std::vector<ArmOutcome> out(count);
   std::atomic<bool> first_enough{false};

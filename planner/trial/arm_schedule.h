@@ -36,12 +36,13 @@ struct ArmOutcome {
 using ArmRun = std::function<TrialResult(int k, const std::atomic<bool>* stop, int threads)>;
 
 // Runs `count` arms by `rule` ("ranked" or "all", TrialOptions::arm_rule) on `pool` with `threads`
-// threads in all: concurrently, each on threads / count, when count > 1 and threads >= 2, else one after
-// the other in rank order. Under "ranked" the arms after the first are "not_needed" once the first's
+// threads in all: concurrently, each on threads / count, when count > 1, threads >= 2 and not `in_turn`,
+// else one after the other in rank order, each with all `threads` (`in_turn`: for a method whose own
+// work spreads over threads, Strategy::SpreadsOverThreads, so that a first arm that is enough ends sooner). Under "ranked" the arms after the first are "not_needed" once the first's
 // answer is enough: a success with best merit <= enough_merit (never started, stopped, or finished: the
 // outcome does not depend on timing).
 std::vector<ArmOutcome> ScheduleArms(int count, const std::string& rule, double enough_merit, int threads,
-                                     WorkerPool& pool, const ArmRun& run);
+                                     WorkerPool& pool, const ArmRun& run, bool in_turn = false);
 
 // When the answer is known (ms since the schedule's start): the latest end of the arms that count (whose
 // status is not "not_needed"); a planned arm ends at its result's time_to_finish_ms (its strategy's end,

@@ -4,6 +4,8 @@
 #include <exception>
 #include <numeric>
 
+#include "planner/trial/make_strategy.h"
+
 namespace switchopt {
 namespace {
 
@@ -127,6 +129,7 @@ TrialResult RunArmTrial(const TrialWorlds& worlds, const TrialOptions& options, 
   // One pool for the whole trial; with two arms and >= 2 threads the arms run at once, each using half.
   const int threads = options.ResolvedThreads();
   WorkerPool pool(threads);
+  const bool in_turn = MakeStrategy(options.method)->SpreadsOverThreads();
   const std::vector<ArmOutcome> outcomes =
       ScheduleArms(static_cast<int>(ranked_arms.size()), options.arm_rule, options.arm_enough_merit, threads, pool,
                    [&](int k, const std::atomic<bool>* stop, int arm_threads) {
@@ -134,7 +137,8 @@ TrialResult RunArmTrial(const TrialWorlds& worlds, const TrialOptions& options, 
                      per_arm.threads = arm_threads;
                      return RunTrialOnGrasps(worlds.Get(ranked_arms[k]), per_arm, grasps,
                                              std::chrono::steady_clock::now(), pool, stop);
-                   });
+                   },
+                   in_turn);
   return ArmTrialAnswer(ranked_arms, outcomes);
 }
 

@@ -14,9 +14,11 @@
 //     used only when the first's is not enough: not a success with a best merit of at most
 //     TrialOptions::arm_enough_merit (a failure, no reachable grasp, an exception, or a success above
 //     that merit). The answer is the first arm's when it was enough, else the better of both (below).
-//     With one thread the second arm starts only then. With two or more threads both arms start at
-//     once, each on half of them, and the second one is stopped (at its next IK lookup of the initial
-//     target, SQP step, switch or recorded answer: TrialRecorder) as soon as the first's is enough.
+//     With one thread the second arm starts only then, and so it does with more for a method whose own
+//     work spreads over threads (Multi-Goal: Strategy::SpreadsOverThreads), each arm with all of them.
+//     Otherwise, with two or more threads, both arms start at once, each on half of them, and the
+//     second one is stopped (at its next IK lookup of the initial target, SQP step, switch or recorded
+//     answer: TrialRecorder) as soon as the first's is enough.
 //   "all": every arm runs to its end and the better answer is kept (the rule before "ranked"; for
 //     studies of each arm's own outcome).
 // The better answer: a success before a failure, then the lower best merit (BetterAnswer).
