@@ -64,6 +64,7 @@ switchopt_test(linearized_residuals_test switchopt_trajopt linearized_residuals_
 switchopt_test(affine_chain_test switchopt_trajopt affine_chain_test.cc)
 switchopt_test(switchopt_test switchopt_planner switchopt_test.cc)
 switchopt_test(switchopt_loop_test switchopt_planner switchopt_loop_test.cc)
+switchopt_test(multi_goal_test switchopt_planner multi_goal_test.cc)
 switchopt_test(candidate_scoring_test switchopt_planner candidate_scoring_test.cc)
 switchopt_test(arm_trial_test switchopt_planner arm_trial_test.cc)
 switchopt_test(trial_result_json_test switchopt_planner trial_result_json_test.cc)

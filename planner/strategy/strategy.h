@@ -18,6 +18,9 @@ class Strategy {
   // Whether the trial's path repair (TrialOptions::repair_rounds, SQP steps) may continue from the answer:
   // not for the sampling-based peers, whose answer is the planner's own.
   virtual bool RepairsPath() const { return true; }
+  // Whether the method's own work spreads over the trial's threads (independent solves): then a dual-arm
+  // trial runs its arms in turn with all threads each rather than at once on half each (arm_schedule.h).
+  virtual bool SpreadsOverThreads() const { return false; }
 };
 
 // Single-Goal TrajOpt: the initial target, optimized until stagnation.
@@ -27,10 +30,16 @@ class SingleGoalStrategy : public Strategy {
 };
 
 // Multi-Goal TrajOpt (random sequential): at stagnation, restart from scratch toward the next reachable
-// candidate of the seeded order, until every candidate has been tried; the best result is kept.
+// candidate of the seeded order, until every candidate has been tried; the best result is kept. The
+// targets share nothing, so with ctx.threads() > 1 they are solved concurrently (one SqpSolver per
+// worker of ctx.pool, every IK computed first) and recorded in the seeded order afterwards: the same
+// steps, switches, best and solve counters as one thread gives. time_to_best_ms is then the wall time
+// at which the final best state was computed (a later target's may be computed before an earlier one
+// ends), and the history's wall_ms need not increase from one target to the next.
 class MultiGoalStrategy : public Strategy {
  public:
   std::string Run(TrialContext& ctx) override;
+  bool SpreadsOverThreads() const override { return true; }
 };
 
 }  // namespace switchopt
