@@ -1,6 +1,7 @@
 #include "sim/collision_query.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "sim/geom_solid.h"
 #include "sim/primitive_distance.h"
@@ -26,7 +27,7 @@ CollisionMargins CollisionMargins::FinalApproach() const {
 }
 
 CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object)
-    : world_(world), margins_(margins), pairs_(QueryPairs(world)) {
+    : world_(world), margins_(margins), pairs_(QueryPairs(world)), groups_(world.model(), pairs_) {
   if (!target_object.empty()) target_body_ = world.ObjectBody(target_object);
   const mjModel* m = world.model();
   is_gripper_geom_.assign(m->ngeom, false);
@@ -56,12 +57,28 @@ using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 bool IsBoxOrCylinder(int type) { return type == mjGEOM_BOX || type == mjGEOM_CYLINDER; }
 
+// Slack (m) on the plane test below against rounding: it may only let more pairs through.
+constexpr double kPlaneSlackM = 1e-6;
+
+// Whether a geom with a bounding sphere can be within `margin` of a plane geom: MuJoCo's plane functions
+// treat the plane as infinite and measure distances of points of the other geom (capsule end spheres, box
+// corners, mesh vertices), all inside its bounding sphere, so none is nearer to the plane than the sphere's
+// center height minus its radius.
+bool MayReachPlane(const mjModel* m, const mjData* d, int plane, int other, double margin) {
+  const Eigen::Map<const Eigen::Vector3d> p(d->geom_xpos + 3 * plane), c(d->geom_xpos + 3 * other);
+  const Eigen::Map<const RowMajor3> R(d->geom_xmat + 9 * plane);
+  return R.col(2).dot(c - p) - m->geom_rbound[other] <= margin + kPlaneSlackM;
+}
+
 // Whether geoms a and b can be within `margin`: MuJoCo's bounding-sphere early-out, tightened where one
 // geom is a box or cylinder to the distance from the other's center to that solid minus the other's
 // bounding radius (the table top's bounding sphere alone reaches every link near the table). Planes have
-// no bounding sphere (rbound 0) and always pass.
+// no bounding sphere (rbound 0): a plane pair passes when the other geom's sphere reaches the plane (the
+// floor under every robot geom was ~50 narrowphase calls per query here, none within the query distance).
 bool MayBeWithin(const mjModel* m, const mjData* d, int a, int b, double margin) {
   const double ra = m->geom_rbound[a], rb = m->geom_rbound[b];
+  if (m->geom_type[b] == mjGEOM_PLANE && ra > 0.0) return MayReachPlane(m, d, b, a, margin);
+  if (m->geom_type[a] == mjGEOM_PLANE && rb > 0.0) return MayReachPlane(m, d, a, b, margin);
   if (ra <= 0.0 || rb <= 0.0) return true;
   const Eigen::Map<const Eigen::Vector3d> ca(d->geom_xpos + 3 * a), cb(d->geom_xpos + 3 * b);
   const double reach = ra + rb + margin;
@@ -138,9 +155,22 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
   const mjData* d = kin.data();
   const double margin = world_.query_distance_m();
   out->clear();
+  // Body pairs first (sim/body_pair_groups.h), then the pairs found put back in list order: the answer is
+  // the one a scan of every listed pair gives. ~10 pairs are found per query: an insertion sort.
+  thread_local std::vector<int> order;  // list index of each pair in *out
+  order.clear();
   ContactPair p;
-  for (const QueryPair& q : pairs_)
-    if (MayBeWithin(m, d, q.geom_a, q.geom_b, margin) && PairContact(d, q, margin, &p)) out->push_back(p);
+  groups_.ForEachCandidate(d, margin, [&](int i) {
+    const QueryPair& q = pairs_[i];
+    if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin) || !PairContact(d, q, margin, &p)) return;
+    size_t k = out->size();
+    out->push_back(p);
+    order.push_back(i);
+    for (; k > 0 && order[k - 1] > i; --k) {
+      std::swap(order[k - 1], order[k]);
+      std::swap((*out)[k - 1], (*out)[k]);
+    }
+  });
   if (with_gradients) AddGradients(kin, out);
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/body_pair_groups.h"
 #include "sim/kinematics.h"
 #include "sim/query_pairs.h"
 
@@ -77,6 +78,7 @@ class CollisionQuery {
   int target_body_ = -1;
   std::vector<bool> is_gripper_geom_;
   std::vector<QueryPair> pairs_;
+  BodyPairGroups groups_;  // of pairs_
 };
 
 }  // namespace switchopt

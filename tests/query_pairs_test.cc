@@ -53,8 +53,10 @@ TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
     const std::unique_ptr<World> world = World::Load(scene);
     const mjModel* m = world->model();
     std::map<PairKey, PairDistance> kind;
+    std::map<PairKey, int> list_index;
     std::set<PairKey> self_order;
     for (const QueryPair& p : QueryPairs(*world)) {
+      list_index[{p.geom_a, p.geom_b}] = static_cast<int>(list_index.size());
       if (p.self) self_order.insert({p.geom_a, p.geom_b});
       EXPECT_TRUE(world->IsRobotGeom(p.geom_a));
       EXPECT_TRUE(kind.emplace(PairKey{p.geom_a, p.geom_b}, p.distance).second) << "pair listed twice";
@@ -69,6 +71,11 @@ TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
       std::map<PairKey, double> got_by_key;
       for (const ContactPair& p : got) got_by_key[{p.geom_a, p.geom_b}] = p.distance_m;
       EXPECT_EQ(got_by_key.size(), got.size()) << "a pair reported twice";
+      // In list order, as a scan of every listed pair reports them (the body-pair culling must not reorder).
+      for (size_t i = 1; i < got.size(); ++i) {
+        const PairKey before{got[i - 1].geom_a, got[i - 1].geom_b}, now{got[i].geom_a, got[i].geom_b};
+        EXPECT_LT(list_index[before], list_index[now]) << "scene " << scene << " sample " << sample << ": out of list order";
+      }
       const std::string where = "scene " + std::to_string(scene) + " sample " + std::to_string(sample) + ": ";
       for (const auto& [key, mujoco_distance] : want) {
         const std::string pair = where + mj_id2name(m, mjOBJ_GEOM, key.first) + " vs " + mj_id2name(m, mjOBJ_GEOM, key.second);

@@ -10,6 +10,8 @@
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/strategy/switchopt_rules.h"
 #include "planner/trial/trial.h"
+#include "sim/collision_query.h"
+#include "sim/kinematics.h"
 
 namespace switchopt {
 namespace {
@@ -205,6 +207,37 @@ void BM_SqpStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
+
+// One collision query with gradients (what a linearization does per waypoint) along the seed toward the
+// drill's first reachable grasp on scene 10 (30 waypoints, kinematics set outside the timed region's
+// query count). Counters: listed pairs, pairs found per query.
+void BM_CollisionQuery(benchmark::State& state) {
+  World& world = Scene10();
+  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
+  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
+  int c = 0;
+  while (c < static_cast<int>(grasps.grasps.size()) && !ik.Get(c).reachable) ++c;
+  if (c == static_cast<int>(grasps.grasps.size())) {
+    state.SkipWithError("no reachable drill grasp");
+    return;
+  }
+  const ProblemOptions problem;
+  const Trajectory seed = InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff,
+                                          ik.Get(c).q_grasp, grasps.grasps[c].opening_m);
+  const CollisionQuery query(world, problem.margins.Transit(), "035_power_drill");
+  Kinematics kin(world);
+  std::vector<ContactPair> pairs;
+  size_t i = 0, found = 0, queries = 0;
+  for (auto _ : state) {
+    kin.SetConfiguration(seed[i++ % seed.size()]);
+    query.Query(kin, true, &pairs);
+    found += pairs.size();
+    ++queries;
+  }
+  state.counters["listed_pairs"] = static_cast<double>(QueryPairs(world).size());
+  state.counters["found_per_query"] = static_cast<double>(found) / queries;
+}
+BENCHMARK(BM_CollisionQuery)->Unit(benchmark::kMicrosecond);
 
 // Time to finish of one trial (the result's own clock, IK included), seeds 0..19 in turn.
 void BM_Trial(benchmark::State& state, const std::string& method) {
