@@ -106,6 +106,7 @@ PoseIk::Result PoseIk::Solve(const Pose& target, const JointVector& seed) {
   };
   ArmJacobian J;
   bool need_jacobian = true;
+  bool chain_at_q = true;  // the chain's kinematics are r.q's (a rejected step leaves them at q_new)
   double window_start_error = e.norm();
   for (r.iterations = 0; r.iterations < options_.max_iterations && !converged(e); ++r.iterations) {
     // A seed whose error stops shrinking sits in a local minimum (often against the joint limits):
@@ -125,13 +126,15 @@ PoseIk::Result PoseIk::Solve(const Pose& target, const JointVector& seed) {
       e = e_new;
       lambda = std::max(kMinDamping, 0.3 * lambda);
       need_jacobian = true;
+      chain_at_q = true;
     } else {  // reject: damp harder from the same point
       lambda *= 4.0;
       need_jacobian = false;
+      chain_at_q = false;
       if (lambda > kMaxDamping) break;  // stuck in a local minimum or against the limits
     }
   }
-  chain_.SetConfiguration(r.q);
+  if (!chain_at_q) chain_.SetConfiguration(r.q);
   r.error = PoseErrorOf(chain_.FramePose(), target);
   r.converged = r.error.position_m <= options_.position_tolerance_m && r.error.orientation_rad <= options_.orientation_tolerance_rad;
   return r;
