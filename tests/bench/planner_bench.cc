@@ -209,9 +209,10 @@ void BM_SqpStep(benchmark::State& state) {
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
 
 // One collision query with gradients (what a linearization does per waypoint) along the seed toward the
-// drill's first reachable grasp on scene 10 (30 waypoints, kinematics set outside the timed region's
-// query count). Counters: listed pairs, pairs found per query.
-void BM_CollisionQuery(benchmark::State& state) {
+// drill's first reachable grasp on scene 10, waypoint after waypoint of its 30 (sim_bench's BM_CollisionQuery
+// is one fixed pose); the kinematics are set inside the timed loop. Counters: listed pairs, pairs found per
+// query.
+void BM_CollisionQueriesAlongSeed(benchmark::State& state) {
   World& world = Scene10();
   const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
   IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
@@ -237,7 +238,7 @@ void BM_CollisionQuery(benchmark::State& state) {
   state.counters["listed_pairs"] = static_cast<double>(QueryPairs(world).size());
   state.counters["found_per_query"] = static_cast<double>(found) / queries;
 }
-BENCHMARK(BM_CollisionQuery)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CollisionQueriesAlongSeed)->Unit(benchmark::kMicrosecond);
 
 // Time to finish of one trial (the result's own clock, IK included), seeds 0..19 in turn.
 void BM_Trial(benchmark::State& state, const std::string& method) {
