@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <optional>
 
 #include "planner/strategy/candidate_evaluator.h"
 #include "planner/grasp/grasp_generator.h"
@@ -180,28 +181,39 @@ BENCHMARK(BM_FirstDecision)
     ->ArgNames({"K", "prefetch"})
     ->Unit(benchmark::kMillisecond);
 
+// The paper's seed toward the drill's first reachable grasp on scene 10 (default options, IK seed 0).
+struct DrillSeed {
+  GraspTarget target;
+  Trajectory seed;
+};
+std::optional<DrillSeed> FirstReachableDrillSeed(const World& world) {
+  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
+  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
+  for (int c = 0; c < static_cast<int>(grasps.grasps.size()); ++c) {
+    if (!ik.Get(c).reachable) continue;
+    DrillSeed d{{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m}, {}};
+    d.seed = InterpolateSeed(ProblemOptions{}, StartConfiguration(RightArm()), ik.Get(c).q_standoff,
+                             ik.Get(c).q_grasp, d.target.opening_m);
+    return d;
+  }
+  return std::nullopt;
+}
+
 // Steps from the paper's seed toward the drill's first reachable grasp; the solver is re-initialized
 // whenever it converges so that every timed call is a real step.
 void BM_SqpStep(benchmark::State& state) {
   World& world = Scene10();
-  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
-  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
-  int c = 0;
-  while (c < static_cast<int>(grasps.grasps.size()) && !ik.Get(c).reachable) ++c;
-  if (c == static_cast<int>(grasps.grasps.size())) {
+  const std::optional<DrillSeed> drill = FirstReachableDrillSeed(world);
+  if (!drill) {
     state.SkipWithError("no reachable drill grasp");
     return;
   }
-  GraspTarget target{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m};
-  const ProblemOptions problem;
-  const Trajectory seed =
-      InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff, ik.Get(c).q_grasp, target.opening_m);
-  SqpSolver solver(world, problem, SqpOptions{}, "035_power_drill");
-  solver.Init(target, seed);
+  SqpSolver solver(world, ProblemOptions{}, SqpOptions{}, "035_power_drill");
+  solver.Init(drill->target, drill->seed);
   for (auto _ : state) {
     if (solver.Step().converged) {
       state.PauseTiming();
-      solver.Init(target, seed);
+      solver.Init(drill->target, drill->seed);
       state.ResumeTiming();
     }
   }
@@ -214,17 +226,13 @@ BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
 // query.
 void BM_CollisionQueriesAlongSeed(benchmark::State& state) {
   World& world = Scene10();
-  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
-  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
-  int c = 0;
-  while (c < static_cast<int>(grasps.grasps.size()) && !ik.Get(c).reachable) ++c;
-  if (c == static_cast<int>(grasps.grasps.size())) {
+  const std::optional<DrillSeed> drill = FirstReachableDrillSeed(world);
+  if (!drill) {
     state.SkipWithError("no reachable drill grasp");
     return;
   }
   const ProblemOptions problem;
-  const Trajectory seed = InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff,
-                                          ik.Get(c).q_grasp, grasps.grasps[c].opening_m);
+  const Trajectory& seed = drill->seed;
   const CollisionQuery query(world, problem.margins.Transit(), "035_power_drill");
   Kinematics kin(world);
   std::vector<ContactPair> pairs;
