@@ -1,8 +1,9 @@
-// CollisionQuery: distances against analytic capsule-box values, gradients against finite differences,
+// CollisionQuery: distances against analytic capsule-box values, gradients against finite differences, plane pairs against mj_collision,
 // the start configuration free of collisions, per-pair margins.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 #include <random>
 
 #include "sim/collision_query.h"
@@ -217,6 +218,52 @@ TEST_F(CollisionQueryTest, GripperAgainstTargetGetsTheGraspMargin) {
     seen |= gripper;
   }
   EXPECT_TRUE(seen);
+}
+
+// Plane pairs: the query's plane test (the other geom's bounding sphere must reach the plane) keeps every
+// robot-plane pair mj_collision finds within the query distance, with MuJoCo's distance. A tilted plane
+// through the gripper's offer pose, so that pairs on both sides and at all heights are exercised.
+TEST(CollisionQueryPlane, KeepsEveryPlanePairMujocoFinds) {
+  const std::string bodies =
+      "<body name='slope'><geom name='slope/plane' type='plane' size='1 1 0.1' pos='0.83 -0.27 0.86' "
+      "euler='0.4 -0.3 0'/></body>";
+  World world(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("cq_plane", bodies));
+  world.SetQueryDistance(0.05);
+  const mjModel* m = world.model();
+  const int plane = mj_name2id(m, mjOBJ_GEOM, "slope/plane");
+  ASSERT_GE(plane, 0);
+  Kinematics kin(world);
+  CollisionQuery query(world, CollisionMargins{}, "");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  int compared = 0;
+  for (int sample = 0; sample < 40; ++sample) {
+    JointVector q = OfferConfiguration(RightArm());
+    for (int k = 0; k < kArmDof; ++k) q[k] += u(rng);
+    kin.SetConfiguration(q);
+    std::map<int, double> got;
+    for (const ContactPair& p : query.Query(kin, false))
+      if (p.geom_b == plane) got[p.geom_a] = p.distance_m;
+    mjData* d = kin.data();
+    mj_collision(m, d);
+    std::map<int, double> want;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      if ((c.geom1 != plane && c.geom2 != plane) || c.dist > world.query_distance_m()) continue;
+      const int robot = c.geom1 == plane ? c.geom2 : c.geom1;
+      if (!world.IsRobotGeom(robot)) continue;
+      auto [it, added] = want.emplace(robot, c.dist);
+      if (!added) it->second = std::min(it->second, c.dist);
+    }
+    EXPECT_EQ(got.size(), want.size()) << "sample " << sample;
+    for (const auto& [geom, distance] : want) {
+      ASSERT_TRUE(got.count(geom)) << "sample " << sample << ": " << mj_id2name(m, mjOBJ_GEOM, geom) << " missing";
+      EXPECT_NEAR(got[geom], distance, 1e-12);
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 20);  // the plane must actually be near the arm, or the test says nothing
+  std::printf("compared %d robot-plane pairs\n", compared);
 }
 
 TEST(ShippedScenes, StartConfigurationIsCollisionFree) {
