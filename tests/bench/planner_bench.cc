@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "planner/strategy/candidate_evaluator.h"
 #include "planner/grasp/grasp_generator.h"
@@ -11,6 +12,8 @@
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/strategy/switchopt_rules.h"
 #include "planner/trial/trial.h"
+#include "sim/collision_query.h"
+#include "sim/kinematics.h"
 
 namespace switchopt {
 namespace {
@@ -179,29 +182,40 @@ BENCHMARK(BM_FirstDecision)
     ->ArgNames({"K", "prefetch"})
     ->Unit(benchmark::kMillisecond);
 
+// The paper's seed toward the drill's first reachable grasp on scene 10 (default options, IK seed 0).
+struct DrillSeed {
+  GraspTarget target;
+  Trajectory seed;
+};
+std::optional<DrillSeed> FirstReachableDrillSeed(const World& world) {
+  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
+  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
+  for (int c = 0; c < static_cast<int>(grasps.grasps.size()); ++c) {
+    if (!ik.Get(c).reachable) continue;
+    DrillSeed d{{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m}, {}};
+    d.seed = InterpolateSeed(ProblemOptions{}, StartConfiguration(RightArm()), ik.Get(c).q_standoff,
+                             ik.Get(c).q_grasp, d.target.opening_m);
+    return d;
+  }
+  return std::nullopt;
+}
+
 // Steps from the paper's seed toward the drill's first reachable grasp; the solver is re-initialized
 // whenever it converges so that every timed call is a real step.
 void BM_SqpStep(benchmark::State& state) {
   World& world = Scene10();
-  const GraspSet grasps = GenerateGrasps(world, "035_power_drill", GraspGeneratorOptions{});
-  IkCache ik(world, grasps, ProblemOptions{}.margins.FinalApproach(), IkOptions{}, 0);
-  int c = 0;
-  while (c < static_cast<int>(grasps.grasps.size()) && !ik.Get(c).reachable) ++c;
-  if (c == static_cast<int>(grasps.grasps.size())) {
+  const std::optional<DrillSeed> drill = FirstReachableDrillSeed(world);
+  if (!drill) {
     state.SkipWithError("no reachable drill grasp");
     return;
   }
-  GraspTarget target{grasps.grasps[c].index, grasps.WorldGrasp(c), grasps.WorldStandoff(c), grasps.grasps[c].opening_m};
-  const ProblemOptions problem;
-  const Trajectory seed =
-      InterpolateSeed(problem, StartConfiguration(RightArm()), ik.Get(c).q_standoff, ik.Get(c).q_grasp, target.opening_m);
-  SqpSolver solver(world, problem, SqpOptions{}, "035_power_drill");
-  solver.Init(target, seed);
+  SqpSolver solver(world, ProblemOptions{}, SqpOptions{}, "035_power_drill");
+  solver.Init(drill->target, drill->seed);
   const SqpStatistics before = solver.statistics();
   for (auto _ : state) {
     if (solver.Step().converged) {
       state.PauseTiming();
-      solver.Init(target, seed);
+      solver.Init(drill->target, drill->seed);
       state.ResumeTiming();
     }
   }
@@ -214,6 +228,34 @@ void BM_SqpStep(benchmark::State& state) {
   state.counters["solves_per_step"] = d.subproblem_solves / steps;
 }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
+
+// One collision query with gradients (what a linearization does per waypoint) along the seed toward the
+// drill's first reachable grasp on scene 10, waypoint after waypoint of its 30 (sim_bench's BM_CollisionQuery
+// is one fixed pose); the kinematics are set inside the timed loop. Counters: listed pairs, pairs found per
+// query.
+void BM_CollisionQueriesAlongSeed(benchmark::State& state) {
+  World& world = Scene10();
+  const std::optional<DrillSeed> drill = FirstReachableDrillSeed(world);
+  if (!drill) {
+    state.SkipWithError("no reachable drill grasp");
+    return;
+  }
+  const ProblemOptions problem;
+  const Trajectory& seed = drill->seed;
+  const CollisionQuery query(world, problem.margins.Transit(), "035_power_drill");
+  Kinematics kin(world);
+  std::vector<ContactPair> pairs;
+  size_t i = 0, found = 0, queries = 0;
+  for (auto _ : state) {
+    kin.SetConfiguration(seed[i++ % seed.size()]);
+    query.Query(kin, true, &pairs);
+    found += pairs.size();
+    ++queries;
+  }
+  state.counters["listed_pairs"] = static_cast<double>(QueryPairs(world).size());
+  state.counters["found_per_query"] = static_cast<double>(found) / queries;
+}
+BENCHMARK(BM_CollisionQueriesAlongSeed)->Unit(benchmark::kMicrosecond);
 
 // Time to finish of one trial (the result's own clock, IK included), seeds 0..19 in turn.
 void BM_Trial(benchmark::State& state, const std::string& method) {
