@@ -43,7 +43,8 @@ std::string ExecutionOptions::Validate() const {
         Check(timestep_s > 0 && timestep_s <= 0.01, "timestep_s must be in (0, 0.01]"),
         Check(record_fps >= 0, "record_fps must be >= 0"),
         Check(min_height_gain_m >= 0, "min_height_gain_m must be >= 0"),
-        Check(max_reported_collisions >= 0, "max_reported_collisions must be >= 0")})
+        Check(max_reported_collisions >= 0, "max_reported_collisions must be >= 0"),
+        Check(contact_timeconst_steps == 0 || contact_timeconst_steps >= 2, "contact_timeconst_steps must be 0 or >= 2")})
     if (!e.empty()) return "ExecutionOptions: " + e;
   return "";
 }

@@ -50,6 +50,11 @@ struct ExecutionOptions {
   double record_fps = 10.0;             // ExecutionFrame snapshots per simulated second; 0 = none
   double min_height_gain_m = 0.05;      // success threshold on the object's height gain (m), >= 0
   int max_reported_collisions = 5;      // distinct colliding geom pairs listed in the result, >= 0
+  // Object and table contact stiffness: 0 keeps the model's (MuJoCo's default time constant 0.02 s); k > 0
+  // sets the time constant of every non-robot geom to k timesteps (PhysicsSession::SetContactTimeConstant;
+  // the finger pads already have 3 steps). With 0.02 s a 16 g marker pinched at 10 N is pressed 2.5 cm into
+  // the table (the sink is ~ force / (mass k_contact), k_contact ~ 1 / timeconst^2); 5 steps, 16x stiffer.
+  double contact_timeconst_steps = 0.0;  // 0 or >= 2 (the physics sequences use 5)
 
   std::string Validate() const;  // "" if valid, else a one-line reason
 };

@@ -47,6 +47,12 @@ PhysicsSession::~PhysicsSession() {
   mj_deleteModel(model_);
 }
 
+void PhysicsSession::SetContactTimeConstant(double timeconst_s) {
+  if (!(timeconst_s > 0)) throw std::invalid_argument("SetContactTimeConstant: timeconst_s must be > 0");
+  for (int g = 0; g < model_->ngeom; ++g)
+    if (!world_.IsRobotGeom(g)) model_->geom_solref[mjNREF * g] = timeconst_s;
+}
+
 void PhysicsSession::SetFingerForceLimit(double force_n, double overtravel_m) {
   if (!(force_n > 0) || !(overtravel_m >= 0))
     throw std::invalid_argument("SetFingerForceLimit: force_n must be > 0 and overtravel_m >= 0");

@@ -36,6 +36,12 @@ class PhysicsSession {
   // force_n whenever a finger presses on something; the joint range still stops an empty finger at 0.
   void SetFingerForceLimit(double force_n, double overtravel_m);
 
+  // Sets the contact time constant (solref[0], s, > 0) of every geom that is not the robot's (objects, table,
+  // floor; the finger pads keep their own stiffer contacts, sim/mjcf_builder.cc): MuJoCo's contacts are soft
+  // with a stiffness relative to the bodies' effective mass, so a light object pressed onto the table by a
+  // force far above its weight sinks by ~ force / (mass * stiffness); a smaller time constant is stiffer.
+  void SetContactTimeConstant(double timeconst_s);
+
   // Reference of the planning group: position (ctrl) and velocity (damping feed-forward).
   void SetPlannedReference(const JointVector& q, const JointVector& qd);
   // One physics step (mj_step1, feed-forward torques, mj_step2).

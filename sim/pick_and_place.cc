@@ -38,18 +38,43 @@ JointVector SwingConfiguration(const World& world, const JointVector& q, double 
   return out;
 }
 
+// The timing of the moves with the object held (carry, swing).
+TimingLimits CarryLimits(const World& world, const PickAndPlaceOptions& options) {
+  TimingLimits l = ExecutionTimingLimits(world, options.execution);
+  l.max_velocity = world.velocity_limits() * options.carry_velocity_scale;
+  l.max_acceleration = options.carry_max_acceleration;
+  return l;
+}
+
 // "carry", "swing": the held object to the drop-off beside the robot; returns the final reference.
 JointVector CarryToDropOff(GraspRun& run, const World& world, const std::string& target, const JointVector& q_held,
                            const PickAndPlaceOptions& options) {
   Kinematics kin(world);
   kin.SetConfiguration(q_held);
   const Eigen::Vector3d hand = kin.FramePose(world.FrameSite(world.grasp_frame())).position;
+  const TimingLimits limits = CarryLimits(world, options);
   const TimedPath carry(CartesianWaypoints(world, target, q_held, Eigen::Vector3d(options.drop_off_x_m - hand.x(), 0, 0),
                                            options.carry_steps),
-                        run.Limits());
+                        limits);
   JointVector q = run.RunPhase("carry", carry.duration_s(), PathReference(carry));
-  const TimedPath swing({q, SwingConfiguration(world, q, options.swing_deg)}, run.Limits());
+  const TimedPath swing({q, SwingConfiguration(world, q, options.swing_deg)}, limits);
   return run.RunPhase("swing", swing.duration_s(), PathReference(swing));
+}
+
+// "release": fingers fully open, then the grasping frame backs off along its approach axis (world
+// direction of the frame's +x, the axis the standoff is taken along); returns the final reference.
+JointVector Release(GraspRun& run, const World& world, const std::string& target, JointVector q,
+                    const PickAndPlaceOptions& options) {
+  q = run.RunPhase("release", options.release_open_s, FingerRampReference(q, kMaxFingerOpeningM / 2, options.release_open_s));
+  if (options.release_retreat_m > 0) {
+    Kinematics kin(world);
+    kin.SetConfiguration(q);
+    const Eigen::Vector3d approach = kin.FramePose(world.FrameSite(world.grasp_frame())).rotation.toRotationMatrix().col(0);
+    const int steps = std::max(1, static_cast<int>(std::ceil(options.release_retreat_m / 0.01)));  // 1 cm waypoints
+    const TimedPath back(CartesianWaypoints(world, target, q, -options.release_retreat_m * approach, steps), run.Limits());
+    q = run.RunPhase("release", back.duration_s(), PathReference(back));
+  }
+  return q;
 }
 
 }  // namespace
@@ -60,6 +85,9 @@ std::string PickAndPlaceOptions::Validate() const {
        {Check(drop_off_x_m >= 0 && drop_off_x_m <= 2, "drop_off_x_m must be in [0, 2] m"),
         Check(swing_deg > 0 && swing_deg <= 120, "swing_deg must be in (0, 120]"),
         Check(carry_steps >= 1, "carry_steps must be >= 1"),
+        Check(carry_velocity_scale > 0 && carry_velocity_scale <= 1, "carry_velocity_scale must be in (0, 1]"),
+        Check(carry_max_acceleration > 0, "carry_max_acceleration must be > 0"),
+        Check(release_retreat_m >= 0 && release_retreat_m <= 0.3, "release_retreat_m must be in [0, 0.3] m"),
         Check(release_open_s > 0, "release_open_s must be > 0"),
         Check(release_settle_s >= 0.2, "release_settle_s must be >= 0.2 s")})
     if (!e.empty()) return "PickAndPlaceOptions: " + e;
@@ -111,7 +139,7 @@ PickAndPlaceResult ExecutePickAndPlace(const World& world, const std::vector<Joi
   run.Measure(&at_hold);
   r.held_after_lift = at_hold.object_height_gain_m >= e.min_height_gain_m && at_hold.object_between_fingers;
   if (r.held_after_lift) q = CarryToDropOff(run, world, target_object, q, options);
-  q = run.RunPhase("release", options.release_open_s, FingerRampReference(q, kMaxFingerOpeningM / 2, options.release_open_s));
+  q = Release(run, world, target_object, q, options);
   run.RunPhase("release", options.release_settle_s, HoldReference(q));
   run.Finish("release", &r.execution);
   // The summary's height gain and finger contact are those at the end of the hold (what judges the grasp).

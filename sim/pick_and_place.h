@@ -2,14 +2,16 @@
 // the TIAGo++ (shared facts scenereplica_all20.md §3):
 //   approach, open, close, lift, hold  as ExecuteGrasp (sim/executor.h), with SceneReplica's +0.25 m lift;
 //   "carry":   only when the object is held after the lift: the grasping frame moves in a straight line
-//              (constant height and orientation) to x = drop_off_x_m, SceneReplica's Cartesian move;
+//              (constant height and orientation) to x = drop_off_x_m, SceneReplica's Cartesian move, timed
+//              with the carry limits (carry_velocity_scale, carry_max_acceleration) like the swing;
 //   "swing":   arm_<side>_1 (the TIAGo's vertical shoulder joint, its counterpart of the Fetch's
 //              shoulder_pan) turns until the grasping frame lies swing_deg outward from straight ahead about
 //              that joint's axis, toward the arm's own side (right arm to -y, left arm to +y); the Fetch's
 //              pan goes to the absolute angle +-60 deg, where 0 points straight ahead, which is the same
 //              place for a pan joint at the arm's root. Clamped to the joint's limits;
-//   "release": the fingers open fully and everything settles for release_settle_s (also after a failed
-//              grasp, so that the scene left behind is at rest).
+//   "release": the fingers open fully, the grasping frame backs off release_retreat_m along its approach
+//              axis, and everything settles for release_settle_s (also after a failed grasp, so that the
+//              scene left behind is at rest).
 // Judgement: held_after_lift = the object rose >= execution.min_height_gain_m and both fingers touch it at
 // the end of the hold (contacts with anything else do not fail a pick: they show up as collisions and as
 // disturbed objects); released_at_drop_off = held, and after the release no finger touches it and its
@@ -26,17 +28,33 @@
 namespace switchopt {
 
 struct PickAndPlaceOptions {
-  ExecutionOptions execution = SceneReplicaExecution();  // grasp phases; lift 0.25 m (SceneReplica)
+  ExecutionOptions execution = SceneReplicaExecution();  // grasp phases; see SceneReplicaExecution
   double drop_off_x_m = 0.78;     // SceneReplica's Cartesian move target (world x of the grasping frame), in [0, 2]
   double swing_deg = 60.0;        // SceneReplica's shoulder pan, outward from straight ahead, (0, 120]
   int carry_steps = 20;           // Cartesian waypoints of the carry (each reached by pose IK steps), >= 1
+  // Carry and swing timing with the object held: a held object's inertial load is its mass times the hand's
+  // acceleration, which the pads' friction must carry besides the weight, and the swing turns the shoulder
+  // with the hand ~0.7 m out. At the approach's 2 rad/s^2 that is ~1.4 m/s^2 tangential, enough to twist a
+  // drill held off its centre of mass out of the pads; 0.5 rad/s^2 keeps it near 0.35 m/s^2 (< 4 % of g).
+  double carry_velocity_scale = 0.25;   // fraction of the URDF velocity limits, (0, 1]
+  double carry_max_acceleration = 0.5;  // per joint, rad/s^2 (m/s^2 torso), > 0
   double release_open_s = 0.5;    // finger ramp to fully open (s), > 0
+  // After the fingers opened, the grasping frame backs off this far along its approach axis (the way it
+  // came in), so an object resting on a finger (a mug's handle, a drill's grip) slides off before the
+  // release is judged; 0 = no retreat.
+  double release_retreat_m = 0.10;      // in [0, 0.3]
   double release_settle_s = 1.5;  // settling after the fingers opened (s), >= 0.2: a dropped object lands
 
+  // SceneReplica's grasp phases on the TIAGo++: the +0.25 m lift; object and table contacts 5 timesteps
+  // stiff (ExecutionOptions::contact_timeconst_steps) so that the 10 N squeeze, ~65x a 16 g marker's weight,
+  // does not press it 2.5 cm into the table top (measured by `sequence --replay` on the 23 failed
+  // executions of the first all-20 run: 3 steps made 3 of them unstable, 5 none, 8 lost the gain). The
+  // squeeze stays at the grasp generator's 10 N: its 16 N URDF maximum lifted 2 fewer of those 23.
   static ExecutionOptions SceneReplicaExecution() {
     ExecutionOptions e;
     e.lift_height_m = 0.25;  // SceneReplica: a Cartesian +0.25 m in z
     e.lift_ik_steps = 25;    // 1 cm per waypoint, as ExecuteGrasp's default lift
+    e.contact_timeconst_steps = 5.0;
     return e;
   }
   std::string Validate() const;  // "" if valid, else a one-line reason

@@ -56,7 +56,7 @@ std::string TrialOptions::Validate() const {
   if (!(success_merit > 0)) return "success merit threshold must be > 0";
   if (ompl.padding_m >= problem.query_distance_m)
     return "OMPL padding must be below the query distance (closer pairs only are reported)";
-  for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate(), ompl.Validate()})
+  for (const std::string& e : {problem.Validate(), sqp.Validate(), ik.Validate(), switchopt.Validate(), ompl.Validate(), pick_and_place.Validate()})
     if (!e.empty()) return e;
   return "";
 }

@@ -11,6 +11,7 @@
 #include "planner/trajopt/problem_options.h"
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/trial_data/switchopt_options.h"
+#include "sim/pick_and_place.h"
 
 namespace switchopt {
 
@@ -58,6 +59,9 @@ struct TrialOptions {
   IkOptions ik;
   SwitchOptOptions switchopt;
   OmplOptions ompl;              // the OMPL peers (--method ompl, ompl-sequential, ompl-optimal) only
+  // The physics of a `switchopt sequence` attempt (grasp, lift, carry, release); trial and bench execute
+  // with ExecuteGrasp's defaults and do not read it.
+  PickAndPlaceOptions pick_and_place;
   std::string Validate() const;  // "" if valid, else a one-line reason
   int ResolvedThreads() const;   // threads, or the hardware's thread count for 0
 };

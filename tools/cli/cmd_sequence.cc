@@ -15,6 +15,7 @@
 #include "tools/cli/folder_lock.h"
 #include "tools/cli/output_dir.h"
 #include "tools/cli/sequence_orders.h"
+#include "tools/cli/sequence_replay.h"
 #include "tools/cli/sequence_runner.h"
 #include "tools/cli/shell_quote.h"
 #include "tools/cli/trial_flags.h"
@@ -125,6 +126,17 @@ int RunGrid(const std::vector<SequenceSpec>& specs, const std::string& dir, cons
 }  // namespace
 
 int RunSequenceCommand(Flags& flags) {
+  if (const std::optional<std::string> replay = flags.OptionalString("replay")) {
+    // --replay DIR [--key PREFIX] [--jobs N] [physics flags]: re-executes DIR's planned attempts, no planning.
+    TrialOptions o;
+    ReadTrialTuningFlags(flags, &o);
+    const std::string prefix = flags.String("key", "");
+    const int jobs = static_cast<int>(flags.Int("jobs", 1, 1, 256));
+    flags.Finish();
+    if (!std::filesystem::exists(ResultsPath(*replay))) throw UsageError("--replay: no " + ResultsPath(*replay));
+    const ReplayCounts c = ReplaySequenceFolder(*replay, prefix, o.pick_and_place, jobs);
+    return c.attempts > 0 ? 0 : 1;
+  }
   const std::string dir = flags.String("out", "");
   const std::optional<std::string> one = flags.OptionalString("one");
   const bool allow_mixed_code = flags.Bool("allow-mixed-code");

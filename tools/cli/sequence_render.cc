@@ -27,6 +27,8 @@ const ExecutionFrame& LastFrameOf(const ExecutionResult& e, const std::vector<st
   return e.frames.back();
 }
 
+}  // namespace
+
 std::vector<JointVector> RecordedTrajectory(const json& j) {
   std::vector<JointVector> out;
   for (const json& q : j) {
@@ -36,8 +38,6 @@ std::vector<JointVector> RecordedTrajectory(const json& j) {
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<std::string> RecordedSequences(const std::string& dir) {
   std::set<std::string> keys;

@@ -4,11 +4,18 @@
 // scene the attempt left; an attempt that was not executed shows its scene and why.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
+#include <vector>
 
 #include "render/trial_figures.h"
+#include "sim/world.h"
 
 namespace switchopt {
+
+// A record's "trajectory" (arrays of kDof joint values); std::runtime_error for a waypoint of another size.
+std::vector<JointVector> RecordedTrajectory(const nlohmann::json& trajectory);
 
 // The sequence keys recorded in DIR, sorted.
 std::vector<std::string> RecordedSequences(const std::string& dir);

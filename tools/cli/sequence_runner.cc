@@ -134,7 +134,7 @@ json RunAttempt(const SequenceSpec& spec, const SequenceSettings& settings, int 
       if (!planned) {
         failure = "planning: " + (r.first_collision.empty() ? "best merit above the success threshold" : r.first_collision);
       } else {
-        const PickAndPlaceResult p = ExecutePickAndPlace(worlds.Get(r.arm), r.trajectory, object, r.final_opening_m, settings.pick);
+        const PickAndPlaceResult p = ExecutePickAndPlace(worlds.Get(r.arm), r.trajectory, object, r.final_opening_m, settings.base.pick_and_place);
         grasped = p.held_after_lift;
         placed = p.released_at_drop_off;
         failure = p.failure_reason;
@@ -213,7 +213,6 @@ SequenceSpec ParseSequenceKey(const std::string& text) {
 
 std::string SequenceSettings::Validate() const {
   if (const std::string e = base.Validate(); !e.empty()) return e;
-  if (const std::string e = pick.Validate(); !e.empty()) return e;
   if (!(disturb_distance_m > 0 && disturb_distance_m <= 1)) return "--disturb-distance must be in (0, 1] m";
   if (!(tip_angle_deg > 0 && tip_angle_deg <= 180)) return "--tip-angle must be in (0, 180] deg";
   return "";

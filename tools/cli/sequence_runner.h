@@ -47,8 +47,8 @@ struct SequenceSpec {
 SequenceSpec ParseSequenceKey(const std::string& text);
 
 struct SequenceSettings {
-  TrialOptions base;          // tuning of every attempt's trial (scene, object, method, arm, seed set per attempt)
-  PickAndPlaceOptions pick;   // the physics of an attempt
+  TrialOptions base;          // tuning of every attempt's trial (scene, object, method, arm, seed set per attempt),
+                              // base.pick_and_place the physics of an attempt
   double disturb_distance_m = 0.02;  // another object moved farther than this (m) by an attempt is disturbed
   double tip_angle_deg = 20;         // ... or its up axis turned by more than this (deg): tipped
   ExperimentId id;            // stamped into every line

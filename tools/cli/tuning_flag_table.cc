@@ -102,6 +102,24 @@ std::vector<TuningFlag> BuildTable() {
       Real("ompl-cartesian-step", OPTION(ompl.cartesian_step_m), 1e-4, 0.1, "D", "ompl-sequential's Cartesian approach step, m"),
       Real("ompl-approach-fraction", OPTION(ompl.min_approach_fraction), 1e-3, 1.0, "F", "ompl-sequential accepts an approach this much feasible"),
   }, &t);
+  AddGroup("sequence physics (switchopt sequence only; README \"SceneReplica's pick-and-place sequences\")", {
+      Real("grip-force", OPTION(pick_and_place.execution.close_force_n), 0.1, 16.0, "F",
+           "squeeze force limit per finger, N (URDF effort 16; SceneReplica closes the Fetch's with its maximum)"),
+      Real("contact-timeconst-steps", OPTION(pick_and_place.execution.contact_timeconst_steps), 0.0, 1000.0, "K",
+           "every contact's time constant in physics timesteps (0 = MuJoCo's 0.02 s, else >= 2; smaller is stiffer)"),
+      Real("lift-height", OPTION(pick_and_place.execution.lift_height_m), 0.01, 0.5, "H", "lift of the grasping frame, m (SceneReplica: 0.25)"),
+      Real("drop-off-x", OPTION(pick_and_place.drop_off_x_m), 0.0, 2.0, "X", "carry target: world x of the grasping frame, m (SceneReplica: 0.78)"),
+      Real("swing-deg", OPTION(pick_and_place.swing_deg), 1e-3, 120.0, "A", "shoulder swing outward from straight ahead, deg (SceneReplica: 60)"),
+      Int("carry-steps", OPTION(pick_and_place.carry_steps), 1, 1000, "N", "Cartesian waypoints of the carry"),
+      Real("carry-velocity-scale", OPTION(pick_and_place.carry_velocity_scale), 1e-3, 1.0, "S",
+           "carry and swing: fraction of the URDF velocity limits"),
+      Real("carry-acceleration", OPTION(pick_and_place.carry_max_acceleration), 1e-3, 100.0, "A",
+           "carry and swing: joint acceleration bound, rad/s^2"),
+      Real("release-open-s", OPTION(pick_and_place.release_open_s), 1e-3, 10.0, "T", "finger ramp to fully open at the drop-off, s"),
+      Real("release-retreat", OPTION(pick_and_place.release_retreat_m), 0.0, 0.3, "D",
+           "after opening, the gripper backs off this far along its approach axis, m"),
+      Real("release-settle-s", OPTION(pick_and_place.release_settle_s), 0.2, 60.0, "T", "settling after the release, s"),
+  }, &t);
   return t;
 }
 
