@@ -134,7 +134,10 @@ json RunAttempt(const SequenceSpec& spec, const SequenceSettings& settings, int 
       if (!planned) {
         failure = "planning: " + (r.first_collision.empty() ? "best merit above the success threshold" : r.first_collision);
       } else {
+        const auto physics_start = std::chrono::steady_clock::now();
         const PickAndPlaceResult p = ExecutePickAndPlace(worlds.Get(r.arm), r.trajectory, object, r.final_opening_m, settings.base.pick_and_place);
+        // Wall time of the physics alone (the rest of wall_time_s is planning, loading and writing).
+        line["physics_wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - physics_start).count();
         grasped = p.held_after_lift;
         placed = p.released_at_drop_off;
         failure = p.failure_reason;
