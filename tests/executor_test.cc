@@ -9,6 +9,7 @@
 
 #include "sim/executor.h"
 #include "sim/kinematics.h"
+#include "sim/pick_and_place.h"
 #include "sim/physics_session.h"
 #include "sim/trajectory_timing.h"
 #include "tests/grasp_fixture.h"
@@ -132,6 +133,68 @@ TEST_F(ExecutorTest, RejectsBadInput) {
   EXPECT_THROW(ExecuteGrasp(*world_, {}, kCan, 0.08), std::invalid_argument);
   EXPECT_THROW(ExecuteGrasp(*world_, {Via()}, "no_such_object", 0.08), std::invalid_argument);
   EXPECT_THROW(ExecuteGrasp(*world_, {Via()}, kCan, 0.2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace switchopt
+
+namespace switchopt {
+namespace {
+
+// How far (m) scene 65's 16 g marker sinks into the table when pressed straight down with force_n for
+// 0.5 s (10 N: one finger's whole squeeze, the worst case); `timeconst_s` > 0 stiffens the object contacts.
+double MarkerSink(double timeconst_s, double force_n) {
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  if (timeconst_s > 0) session.SetContactTimeConstant(timeconst_s);
+  const int body = world->ObjectBody("040_large_marker");
+  mjData* d = const_cast<mjData*>(session.data());  // the test pushes the body like a finger would
+  const int z = session.model()->jnt_qposadr[session.model()->body_jntadr[body]] + 2;
+  const double z0 = d->qpos[z];
+  d->xfrc_applied[6 * body + 2] = -force_n;
+  for (int s = 0; s < 250; ++s) session.Step();
+  return z0 - d->qpos[z];
+}
+
+TEST(PhysicsSessionTest, StiffObjectContactsKeepAPressedMarkerOnTheTableTop) {
+  // MuJoCo's default contact (time constant 0.02 s, stiffness relative to the light body's mass) lets the
+  // marker sink centimetres: what made SceneReplica's marker unliftable. 5 timesteps keep it within 2 mm.
+  // Measured: 10 N sinks it 40 mm by default (20 N pushes it through the 4 cm top), 1.6 mm at 5 steps.
+  EXPECT_GT(MarkerSink(0, 10), 0.010);
+  EXPECT_LT(MarkerSink(5 * 0.002, 10), 0.002);
+  EXPECT_EQ(PickAndPlaceOptions{}.execution.contact_timeconst_steps, 5.0);
+}
+
+TEST(PhysicsSessionTest, ContactTimeConstantLeavesTheRobotsOwnContacts) {
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  std::vector<double> robot_before;
+  for (int g = 0; g < session.model()->ngeom; ++g)
+    if (world->IsRobotGeom(g)) robot_before.push_back(session.model()->geom_solref[mjNREF * g]);
+  session.SetContactTimeConstant(0.01);
+  std::vector<double> robot_after;
+  for (int g = 0; g < session.model()->ngeom; ++g) {
+    if (world->IsRobotGeom(g)) robot_after.push_back(session.model()->geom_solref[mjNREF * g]);
+    else EXPECT_EQ(session.model()->geom_solref[mjNREF * g], 0.01) << g;
+  }
+  EXPECT_EQ(robot_before, robot_after);
+  EXPECT_THROW(session.SetContactTimeConstant(0), std::invalid_argument);
+}
+
+TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
+  EXPECT_EQ(PickAndPlaceOptions{}.Validate(), "");
+  PickAndPlaceOptions o;
+  o.execution.contact_timeconst_steps = 1.0;  // below MuJoCo's stable 2 steps
+  EXPECT_NE(o.Validate().find("contact_timeconst_steps"), std::string::npos);
+  o = {};
+  o.carry_velocity_scale = 0;
+  EXPECT_NE(o.Validate().find("carry_velocity_scale"), std::string::npos);
+  o = {};
+  o.carry_max_acceleration = -1;
+  EXPECT_NE(o.Validate().find("carry_max_acceleration"), std::string::npos);
+  o = {};
+  o.release_retreat_m = 0.5;
+  EXPECT_NE(o.Validate().find("release_retreat_m"), std::string::npos);
 }
 
 }  // namespace
