@@ -55,6 +55,8 @@ struct ExecutionOptions {
   // the finger pads already have 3 steps). With 0.02 s a 16 g marker pinched at 10 N is pressed 2.5 cm into
   // the table (the sink is ~ force / (mass k_contact), k_contact ~ 1 / timeconst^2); 5 steps, 16x stiffer.
   double contact_timeconst_steps = 0.0;  // 0 or >= 2 (the physics sequences use 5)
+  // Speed only: the solver on sparse Jacobians (PhysicsSession::UseSparseJacobian); false = MuJoCo's choice.
+  bool sparse_jacobian = false;
 
   std::string Validate() const;  // "" if valid, else a one-line reason
 };

@@ -47,6 +47,8 @@ PhysicsSession::~PhysicsSession() {
   mj_deleteModel(model_);
 }
 
+void PhysicsSession::UseSparseJacobian() { model_->opt.jacobian = mjJAC_SPARSE; }
+
 void PhysicsSession::SetContactTimeConstant(double timeconst_s) {
   if (!(timeconst_s > 0)) throw std::invalid_argument("SetContactTimeConstant: timeconst_s must be > 0");
   for (int g = 0; g < model_->ngeom; ++g)

@@ -42,6 +42,10 @@ class PhysicsSession {
   // force far above its weight sinks by ~ force / (mass * stiffness); a smaller time constant is stiffer.
   void SetContactTimeConstant(double timeconst_s);
 
+  // The constraint solver on sparse Jacobians (MuJoCo picks dense below 60 dofs): the same equations, other
+  // round-off; 0.79x the CPU time of a pick-and-place execution (2 attempts replayed, README).
+  void UseSparseJacobian();
+
   // Reference of the planning group: position (ctrl) and velocity (damping feed-forward).
   void SetPlannedReference(const JointVector& q, const JointVector& qd);
   // One physics step (mj_step1, feed-forward torques, mj_step2).

@@ -119,6 +119,8 @@ std::vector<TuningFlag> BuildTable() {
       Real("release-retreat", OPTION(pick_and_place.release_retreat_m), 0.0, 0.3, "D",
            "after opening, the gripper backs off this far along its approach axis, m"),
       Real("release-settle-s", OPTION(pick_and_place.release_settle_s), 0.2, 60.0, "T", "settling after the release, s"),
+      Switch("sparse-jacobian", OPTION(pick_and_place.execution.sparse_jacobian),
+             "1: physics on sparse Jacobians (~0.8x CPU, other round-off); 0: MuJoCo's dense choice"),
   }, &t);
   return t;
 }
