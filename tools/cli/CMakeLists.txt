@@ -15,7 +15,7 @@ target_include_directories(switchopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(switchopt_cli PUBLIC switchopt_code_version switchopt_planner switchopt_render switchopt_grasp switchopt_sim nlohmann_json::nlohmann_json SQLite::SQLite3)
 
 # `switchopt sequence` and its report (SceneReplica's pick-and-place protocol).
-target_sources(switchopt_cli PRIVATE cmd_sequence.cc sequence_orders.cc sequence_report.cc sequence_render.cc sequence_replay.cc sequence_runner.cc)
+target_sources(switchopt_cli PRIVATE cmd_sequence.cc sequence_attempt.cc sequence_orders.cc sequence_report.cc sequence_render.cc sequence_replay.cc sequence_runner.cc)
 
 add_executable(switchopt main.cc)
 target_link_libraries(switchopt PRIVATE switchopt_cli)

@@ -12,7 +12,7 @@
 
 #include "models/input_error.h"
 #include "planner/trial_data/trial_result_json.h"
-#include "tools/cli/sequence_report.h"
+#include "tools/cli/sequence_attempt.h"
 
 namespace switchopt {
 namespace {

@@ -39,7 +39,7 @@ class ResultsWriter {
 
 // The one definition of a complete record, shared by bench (a key it need not rerun) and report (a trial
 // it counts): a JSON object with a string "key" that TrialResultFromJson accepts, or, for a line with
-// "protocol": "sequence" (`switchopt sequence`), SequenceAttemptFromJson (tools/cli/sequence_report.h). Anything else (a torn
+// "protocol": "sequence" (`switchopt sequence`), SequenceAttemptFromJson (tools/cli/sequence_attempt.h). Anything else (a torn
 // write, a line cut to a few fields) is skipped by both, so a rerun of bench repairs it.
 bool IsCompleteRecord(const nlohmann::json& j);
 

@@ -5,25 +5,13 @@
 // (GTO, OMG-Planner). Neither is like-for-like with a TIAGo++ in MuJoCo planning on known poses.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <set>
 #include <string>
 #include <vector>
 
+#include "tools/cli/sequence_attempt.h"
+
 namespace switchopt {
-
-struct SequenceAttempt {
-  std::string sequence, scene, order, method, object, failure;
-  int position = 0;
-  bool present = false, planned = false, grasped = false, placed = false;
-  double planning_time_ms = -1;  // < 0: nothing was planned (the object had left the table)
-  int disturbed = 0;             // other objects moved > 2 cm or tipped by this attempt
-};
-
-// One results line of a sequence folder (protocol "sequence") as an attempt; throws nlohmann::json::exception
-// naming the first missing or mistyped field. results_file's IsCompleteRecord uses it for such lines.
-SequenceAttempt SequenceAttemptFromJson(const nlohmann::json& j);
 
 struct SequenceResults {
   std::vector<SequenceAttempt> attempts;
