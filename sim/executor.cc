@@ -8,8 +8,6 @@
 namespace switchopt {
 namespace {
 
-constexpr double kMaxFingerOpeningM = 0.09;  // both fingers at their 0.045 stop
-
 std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
 
 void Judge(const ExecutionOptions& options, ExecutionResult* r) {
@@ -61,9 +59,7 @@ ExecutionResult ExecuteGrasp(const World& world, const std::vector<JointVector>&
                              const std::string& target_object, double grasp_opening_m,
                              const ExecutionOptions& options) {
   if (const std::string err = options.Validate(); !err.empty()) throw std::invalid_argument(err);
-  if (waypoints.empty()) throw std::invalid_argument("ExecuteGrasp: empty plan");
-  if (!(grasp_opening_m >= 0 && grasp_opening_m <= kMaxFingerOpeningM))
-    throw std::invalid_argument("ExecuteGrasp: grasp_opening_m must be in [0, 0.09] m");
+  CheckGraspPlan("ExecuteGrasp", waypoints, grasp_opening_m);
   const auto wall_start = std::chrono::steady_clock::now();
   GraspRun run(world, target_object, options);
   ExecutionResult result;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "models/pose_math.h"
 #include "sim/collision_query.h"
@@ -111,6 +112,12 @@ JointVector GraspRun::RunPhase(const char* phase, double duration_s, const Refer
   }
   ref(duration_s, &q, &qd);
   return q;
+}
+
+void CheckGraspPlan(const char* caller, const std::vector<JointVector>& waypoints, double grasp_opening_m) {
+  if (waypoints.empty()) throw std::invalid_argument(std::string(caller) + ": empty plan");
+  if (!(grasp_opening_m >= 0 && grasp_opening_m <= kMaxFingerOpeningM))
+    throw std::invalid_argument(std::string(caller) + ": grasp_opening_m must be in [0, 0.09] m");
 }
 
 JointVector GraspRun::RunGraspPhases(const std::vector<JointVector>& waypoints, double grasp_opening_m,

@@ -34,6 +34,13 @@ Reference HoldReference(const JointVector& q_hold);
 std::vector<JointVector> CartesianWaypoints(const World& world, const std::string& target, const JointVector& q0,
                                             const Eigen::Vector3d& delta_m, int steps);
 
+// The gripper's widest opening (m): both fingers at their 0.045 m stop.
+constexpr double kMaxFingerOpeningM = 0.09;
+
+// A plan's preconditions for ExecuteGrasp and ExecutePickAndPlace: waypoints not empty, grasp_opening_m in
+// [0, kMaxFingerOpeningM]; throws std::invalid_argument naming `caller`.
+void CheckGraspPlan(const char* caller, const std::vector<JointVector>& waypoints, double grasp_opening_m);
+
 class GraspRun {
  public:
   GraspRun(const World& world, const std::string& target, const ExecutionOptions& options);

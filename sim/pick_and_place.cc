@@ -10,7 +10,6 @@
 namespace switchopt {
 namespace {
 
-constexpr double kMaxFingerOpeningM = 0.09;  // both fingers at their 0.045 stop
 constexpr double kPi = 3.14159265358979323846;
 
 std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
@@ -128,9 +127,7 @@ PickAndPlaceResult ExecutePickAndPlace(const World& world, const std::vector<Joi
                                        const std::string& target_object, double grasp_opening_m,
                                        const PickAndPlaceOptions& options) {
   if (const std::string err = options.Validate(); !err.empty()) throw std::invalid_argument(err);
-  if (waypoints.empty()) throw std::invalid_argument("ExecutePickAndPlace: empty plan");
-  if (!(grasp_opening_m >= 0 && grasp_opening_m <= kMaxFingerOpeningM))
-    throw std::invalid_argument("ExecutePickAndPlace: grasp_opening_m must be in [0, 0.09] m");
+  CheckGraspPlan("ExecutePickAndPlace", waypoints, grasp_opening_m);
   const ExecutionOptions& e = options.execution;
   GraspRun run(world, target_object, e);
   PickAndPlaceResult r;
