@@ -15,10 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool IsSceneId(const std::string& label) {
-  return !label.empty() && label.find_first_not_of("0123456789") == std::string::npos;
-}
-
 std::string Absolute(const std::string& path) { return fs::absolute(path).lexically_normal().string(); }
 
 // --scene-files A,B,... or a single directory: every *.xml in it, by name.
@@ -167,6 +163,10 @@ std::vector<std::pair<std::string, std::string>> BenchInputs::ForwardedFlags() c
   if (!grasp_file.empty()) out.push_back({"grasp-file", Absolute(grasp_file)});
   if (!grasp_dir.empty()) out.push_back({"grasp-dir", Absolute(grasp_dir)});
   return out;
+}
+
+bool IsSceneId(const std::string& label) {
+  return !label.empty() && label.find_first_not_of("0123456789") == std::string::npos;
 }
 
 }  // namespace switchopt

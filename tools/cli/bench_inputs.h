@@ -20,6 +20,9 @@
 
 namespace switchopt {
 
+// Whether a scene label is a shipped SceneReplica id (all digits), not a scene file's name.
+bool IsSceneId(const std::string& label);
+
 struct BenchInputs {
   std::vector<std::string> scenes;                 // labels in grid order: shipped ids, then scene files
   std::map<std::string, std::string> scene_paths;  // scene-file label -> path as given

@@ -177,8 +177,9 @@ std::string Csv(double v) {
 
 }  // namespace
 
-TrialSummary SummaryFromJson(const nlohmann::json& line) {
-  const TrialResult r = TrialResultFromJson(line);
+TrialSummary SummaryFromJson(const nlohmann::json& line) { return SummaryFromResult(line, TrialResultFromJson(line)); }
+
+TrialSummary SummaryFromResult(const nlohmann::json& line, const TrialResult& r) {
   TrialSummary s;
   s.key = line.at("key").get<std::string>();
   s.scene = r.SceneLabel();

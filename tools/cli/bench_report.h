@@ -39,6 +39,8 @@ struct TrialSummary {
 
 // From one results.jsonl line; throws std::runtime_error naming a missing or malformed field.
 TrialSummary SummaryFromJson(const nlohmann::json& line);
+// The same from the line's result already read (TrialResultFromJson(line)) and the line's own fields.
+TrialSummary SummaryFromResult(const nlohmann::json& line, const TrialResult& r);
 
 struct Stat {
   double mean = 0, std = 0, median = 0;  // NaN when there are no values

@@ -34,7 +34,9 @@ std::vector<Run> ReadRuns(const std::string& results_path) {
   std::set<std::string> seen;
   ForEachResult(results_path, [&](const nlohmann::json& line, int) {
     if (!seen.insert(line["key"].get<std::string>()).second) return;  // as ReadReportInput: the first line counts
-    runs.push_back({SummaryFromJson(line), TrialResultFromJson(line), line.value("tuning", ""),
+    TrialResult result = TrialResultFromJson(line);
+    TrialSummary summary = SummaryFromResult(line, result);
+    runs.push_back({std::move(summary), std::move(result), line.value("tuning", ""),
                     line.value("code_version", "(not recorded)"), line.value("data_fingerprint", "(not recorded)")});
   }, /*warn=*/false);
   return runs;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "models/output_file.h"
 #include "sim/world.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/layout_acceptance.h"
@@ -18,17 +19,6 @@ namespace {
 
 constexpr long kMaxLayouts = 1000;
 constexpr long kMaxSeed = 1L << 62;
-
-// Writes `text` to `path` through a temporary file in the same folder (no half-written scene on a crash).
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write '" + tmp + "'");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 // Layout k of --generate N --seed S has seed S + k and lands in DIR/layout_<seed>.xml: `--generate 1 --seed
 // S + k` writes the same file byte for byte.

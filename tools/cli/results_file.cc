@@ -127,6 +127,19 @@ int ForEachResult(const std::string& path, const std::function<void(const json&,
   return skipped;
 }
 
+bool FirstResult(const std::string& path, json* line_out) {
+  CheckReadable(path);
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    json j = ParseLine(line);
+    if (j.is_discarded()) continue;
+    *line_out = std::move(j);
+    return true;
+  }
+  return false;
+}
+
 bool FindResult(const std::string& path, const std::string& key, json* line_out) {
   CheckReadable(path);
   std::ifstream in(path);

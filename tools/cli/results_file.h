@@ -49,6 +49,9 @@ bool IsCompleteRecord(const nlohmann::json& j);
 int ForEachResult(const std::string& path, const std::function<void(const nlohmann::json&, int)>& visit,
                   bool warn = true);
 
+// The first complete record of `path` into *line; false when there is none. Reads no further than it.
+bool FirstResult(const std::string& path, nlohmann::json* line);
+
 // Whether `path` holds a complete record for `key`; if it does and `line` is not null, *line gets it.
 // Parses only lines that mention the key, so it stays cheap on a large file (one call per `bench --one`).
 bool FindResult(const std::string& path, const std::string& key, nlohmann::json* line);

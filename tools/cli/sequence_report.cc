@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "tools/cli/bench_inputs.h"
 #include "tools/cli/results_file.h"
 #include "tools/cli/sequence_orders.h"
 
@@ -13,10 +14,6 @@ namespace switchopt {
 namespace {
 
 using nlohmann::json;
-
-bool IsSceneId(const std::string& label) {
-  return !label.empty() && label.find_first_not_of("0123456789") == std::string::npos;
-}
 
 std::string Fraction(int n, int d) { return std::to_string(n) + "/" + std::to_string(d); }
 
@@ -57,12 +54,8 @@ const Published kPublished[] = {
 }  // namespace
 
 bool IsSequenceFolder(const std::string& dir) {
-  bool found = false, first = true;
-  ForEachResult(ResultsPath(dir), [&](const json& j, int) {
-    if (first) found = j.value("protocol", "") == "sequence";
-    first = false;
-  }, false);
-  return found;
+  json first;
+  return FirstResult(ResultsPath(dir), &first) && first.value("protocol", "") == "sequence";
 }
 
 SequenceResults ReadSequenceResults(const std::string& path) {

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "models/content_hash.h"
+#include "models/output_file.h"
+#include "tools/cli/bench_inputs.h"
 #include "tools/cli/flags.h"
 #include "planner/trial/arm_trial.h"
 #include "sim/settled_scene.h"
@@ -23,10 +25,6 @@ constexpr double kPi = 3.14159265358979323846;
 // An object whose origin lies this far below the table surface, or outside the top's footprint, has left
 // the table (fell off, or dropped beside it at the drop-off): it leaves the scene.
 constexpr double kBelowTableM = 0.05;
-
-bool IsSceneId(const std::string& label) {
-  return !label.empty() && label.find_first_not_of("0123456789") == std::string::npos;
-}
 
 std::string SequenceFolder(const SequenceSpec& spec) {
   std::string name = spec.Key();
@@ -55,13 +53,6 @@ double TipAngleDeg(const ObjectPose& a, const ObjectPose& b) {
   const auto ua = up(a), ub = up(b);
   const double c = ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2];
   return std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / kPi;
-}
-
-void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 json TrajectoryJson(const std::vector<JointVector>& trajectory) {
@@ -112,7 +103,7 @@ json RunAttempt(const SequenceSpec& spec, const SequenceSettings& settings, int 
   // The folder keeps every scene an attempt planned in, the sequence's own one included, so that a report
   // can re-execute any attempt (report --render) without the original files.
   const std::string before_rel = scene.original ? SequenceFolder(spec) + "/before_1.xml" : fs::relative(scene.path, dir).string();
-  if (scene.original) WriteFile(dir + "/" + before_rel, ReadInputFile(scene.path, "scene file"));
+  if (scene.original) WriteFileAtomically(dir + "/" + before_rel, ReadInputFile(scene.path, "scene file"));
   line["scene_before_file"] = before_rel;
   line["scene_before_hash"] = world.scene_hash();
   bool present = false;
@@ -181,7 +172,7 @@ json RunAttempt(const SequenceSpec& spec, const SequenceSettings& settings, int 
                                            "switchopt sequence " + spec.Key() + ": the scene after attempt " +
                                                std::to_string(position) + " (" + object + ")");
   const std::string after_rel = SequenceFolder(spec) + "/after_" + std::to_string(position) + ".xml";
-  WriteFile(dir + "/" + after_rel, text);
+  WriteFileAtomically(dir + "/" + after_rel, text);
   line["scene_after"] = after_rel;
   line["scene_after_hash"] = ContentHash(text);
   line["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
