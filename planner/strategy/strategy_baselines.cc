@@ -70,7 +70,7 @@ std::string MultiGoalStrategy::Run(TrialContext& ctx) {
   });
   for (size_t k = 0; k < targets.size(); ++k) AppendTarget(ctx, k == 0 ? -1 : targets[k - 1], targets[k], *runs[k]);
   for (const auto& s : solvers)
-    if (s) ctx.other_solvers = SumOf(ctx.other_solvers, s->statistics());
+    if (s) ctx.other_solvers = ctx.other_solvers.Plus(s->statistics());
   return "all_targets_tried";
 }
 }  // namespace switchopt

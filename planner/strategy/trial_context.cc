@@ -54,19 +54,6 @@ void TrialRecorder::Append(const TrialRecorder& part) {
   iteration_ += part.iteration_;
 }
 
-SqpStatistics SumOf(SqpStatistics a, const SqpStatistics& b) {
-  a.steps += b.steps;
-  a.accepted_steps += b.accepted_steps;
-  a.rejected_steps += b.rejected_steps;
-  a.subproblem_solves += b.subproblem_solves;
-  a.subproblem_failures += b.subproblem_failures;
-  a.penalty_increases += b.penalty_increases;
-  a.linearize_ms += b.linearize_ms;
-  a.subproblem_ms += b.subproblem_ms;
-  a.evaluate_ms += b.evaluate_ms;
-  return a;
-}
-
 GraspTarget TrialContext::Target(int candidate) const {
   GraspTarget t;
   t.index = grasps.grasps.at(candidate).index;

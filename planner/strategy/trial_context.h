@@ -65,9 +65,6 @@ class TrialRecorder {
   std::vector<SwitchRecord> switches_;
 };
 
-// The counters and times of two solvers' work together.
-SqpStatistics SumOf(SqpStatistics a, const SqpStatistics& b);
-
 struct TrialContext {
   const World& world;
   const GraspSet& grasps;

@@ -30,6 +30,21 @@ struct SqpStatistics {
     d.evaluate_ms = evaluate_ms - before.evaluate_ms;
     return d;
   }
+
+  // The counters and times of this work and `other`'s together (e.g. two solvers of one trial).
+  SqpStatistics Plus(const SqpStatistics& other) const {
+    SqpStatistics s = *this;
+    s.steps += other.steps;
+    s.accepted_steps += other.accepted_steps;
+    s.rejected_steps += other.rejected_steps;
+    s.subproblem_solves += other.subproblem_solves;
+    s.subproblem_failures += other.subproblem_failures;
+    s.penalty_increases += other.penalty_increases;
+    s.linearize_ms += other.linearize_ms;
+    s.subproblem_ms += other.subproblem_ms;
+    s.evaluate_ms += other.evaluate_ms;
+    return s;
+  }
 };
 
 }  // namespace switchopt

@@ -95,7 +95,7 @@ void FillOutcome(const TrialOptions& o, TrialRecorder& rec, SqpSolver& solver, T
 // it runs on ctx.solver; else the strategy's).
 SolveRecord SolveRecordOf(const TrialContext& ctx, bool repaired) {
   const SolveSummary& last = !repaired && ctx.last_solve ? *ctx.last_solve : ctx.solver.last_solve();
-  return {last.termination, last.message, SumOf(ctx.solver.statistics(), ctx.other_solvers)};
+  return {last.termination, last.message, ctx.solver.statistics().Plus(ctx.other_solvers)};
 }
 
 }  // namespace
