@@ -101,9 +101,9 @@ double CandidateEvaluator::MeritUnlessPruned(TrajectoryEvaluator& e, const Reach
 }
 
 void CandidateEvaluator::EvaluateBatch(const Trajectory& x, const CandidateScoring& s, const CandidateBounds& bounds,
-                                       double cutoff, std::vector<Reachable>& batch, CandidateScore* best) {
+                                       const std::vector<TailCheck>& checks, double cutoff,
+                                       std::vector<Reachable>& batch, CandidateScore* best) {
   std::vector<double> m_tail(batch.size());
-  const std::vector<TailCheck> checks = TailChecks(*evaluators_[0], s.first_free, problem_.num_waypoints);
   const double best_m_hat = best->valid ? best->m_hat : kInf;
   pool_.ParallelFor(static_cast<int>(batch.size()), static_cast<int>(evaluators_.size()), [&](int slot, int k) {
     m_tail[k] = MeritUnlessPruned(*evaluators_[slot], batch[k], bounds, checks, cutoff, best_m_hat);
@@ -139,6 +139,7 @@ CandidateScore CandidateEvaluator::Search(const Trajectory& x, const std::vector
                                           const CandidateScoring& s, double cutoff, CandidateIkSource& ik,
                                           bool pose_bounds) {
   const CandidateBounds bounds = Bounds(x, s);
+  const std::vector<TailCheck> checks = TailChecks(*evaluators_[0], s.first_free, problem_.num_waypoints);
   struct Unsolved {
     double bound;
     const CandidatePose* pose;
@@ -174,7 +175,7 @@ CandidateScore CandidateEvaluator::Search(const Trajectory& x, const std::vector
         taken.push_back(std::move(solved.back()));
         solved.pop_back();
       }
-      EvaluateBatch(x, s, bounds, cutoff, taken, &best);
+      EvaluateBatch(x, s, bounds, checks, cutoff, taken, &best);
       continue;
     }
     // IK of the best-bounded unsolved candidates.

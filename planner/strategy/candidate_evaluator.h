@@ -69,9 +69,11 @@ class CandidateEvaluator {
   // Best's search; without pose bounds every candidate's IK is asked for at once (KnownIk inputs).
   CandidateScore Search(const Trajectory& x, const std::vector<CandidatePose>& candidates, const CandidateScoring& s,
                         double cutoff, CandidateIkSource& ik, bool pose_bounds);
-  // Exact merits of the given candidates (on the pool) folded into `best` (those below `cutoff`).
-  void EvaluateBatch(const Trajectory& x, const CandidateScoring& s, const CandidateBounds& bounds, double cutoff,
-                     std::vector<Reachable>& batch, CandidateScore* best);
+  // Exact merits of the given candidates (on the pool) folded into `best` (those below `cutoff`); `checks`:
+  // the search's tail collision checks (TailChecks, the same for every batch of one search).
+  void EvaluateBatch(const Trajectory& x, const CandidateScoring& s, const CandidateBounds& bounds,
+                     const std::vector<TailCheck>& checks, double cutoff, std::vector<Reachable>& batch,
+                     CandidateScore* best);
   // r's exact m_tail on `e`, or +inf as soon as its bound raised by the tail violations found so far shows
   // that it cannot win (M_hat >= cutoff, or above `best`).
   double MeritUnlessPruned(TrajectoryEvaluator& e, const Reachable& r, const CandidateBounds& bounds,
