@@ -77,7 +77,6 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   EXPECT_EQ(summary.statistics.subproblem_solves, subproblems);
   EXPECT_GE(summary.statistics.subproblem_solves, summary.statistics.accepted_steps + summary.statistics.rejected_steps);
   EXPECT_EQ(summary.statistics.penalty_increases, penalty_changes);
-  EXPECT_GT(summary.statistics.rejected_steps, 0) << "the obstacle should make some steps overshoot";
   EXPECT_EQ(summary.statistics.subproblem_failures, 0);
   ASSERT_EQ(summary.termination, "converged");
   EXPECT_EQ(summary.message, solver.convergence_message());
@@ -112,6 +111,27 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
     EXPECT_TRUE((q.array() >= world_->lower_limits().array()).all());
     EXPECT_TRUE((q.array() <= world_->upper_limits().array()).all());
   }
+}
+
+// Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh) overshoots around the post:
+// steps are rejected and the trust box shrinks (the rejection path of Step). The default start (radius 1,
+// then each solve from the previous one's final radius) solves the subproblems closer to their optimum, so
+// the same solve needs fewer SQP steps and rejects fewer (measured: 15 steps against 34). A fixed radius of 1
+// without the warm start crawls (300 steps, max_steps); a warm start from 1e4 took 64.
+TEST_F(SqpSolverTest, WarmLmRadiusNeedsFewerStepsThanCeresDefaultStart) {
+  SqpOptions ceres_start = sqp_;
+  ceres_start.subproblem_initial_radius = 1e4;
+  ceres_start.subproblem_warm_radius = false;
+  SqpSolver before(*world_, problem_, ceres_start, "");
+  before.Init(target_, seed_);
+  const SolveSummary b = before.SolveUntilStagnation();
+  SqpSolver now(*world_, problem_, sqp_, "");
+  now.Init(target_, seed_);
+  const SolveSummary n = now.SolveUntilStagnation();
+  EXPECT_GT(b.statistics.rejected_steps, 0) << "Gauss-Newton-like steps should overshoot around the post";
+  EXPECT_LT(n.statistics.rejected_steps, b.statistics.rejected_steps);
+  EXPECT_LT(n.steps, b.steps) << b.termination << " / " << n.termination;
+  EXPECT_EQ(n.termination, "converged") << n.message;
 }
 
 // The path check reports, per colliding segment, the first colliding sample and the deepest one (what
@@ -207,6 +227,11 @@ TEST(SqpOptions, ValidateRejectsNonsense) {
     o.subproblem_line_search = kind;
     EXPECT_EQ(o.Validate(), "") << kind;
   }
+  o = SqpOptions{};
+  o.subproblem_initial_radius = 0.0;
+  EXPECT_NE(o.Validate(), "");
+  o.subproblem_initial_radius = 1e17;
+  EXPECT_NE(o.Validate(), "");
   ProblemOptions p;
   EXPECT_EQ(p.Validate(), "");
   p.num_waypoints = 2;

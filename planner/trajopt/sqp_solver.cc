@@ -28,6 +28,7 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   opts.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;  // the normal equations are block-tridiagonal
   opts.max_num_iterations = o.subproblem_iterations;
+  opts.initial_trust_region_radius = o.subproblem_initial_radius;
   opts.num_threads = 1;
   opts.logging_type = ceres::SILENT;
   opts.function_tolerance = 1e-10;
@@ -36,6 +37,9 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
   return opts;
 }
+
+// SqpOptions::subproblem_warm_radius keeps the carried LM radius within these.
+constexpr double kMinWarmRadius = 1e-3, kMaxWarmRadius = 1e6;
 
 using Clock = std::chrono::steady_clock;
 
@@ -64,6 +68,8 @@ std::string SqpOptions::Validate() const {
     return "penalty settings must satisfy initial_penalty > 0, increase ratio > 1, increases >= 0";
   if (!(constraint_tolerance_m >= 0)) return "constraint_tolerance_m must be >= 0";
   if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
+  if (!(subproblem_initial_radius > 0 && subproblem_initial_radius <= 1e16))
+    return "subproblem_initial_radius must be in (0, 1e16] (Ceres' max_trust_region_radius)";
   if (ceres::LineSearchInterpolationType t; !LineSearchType(subproblem_line_search, &t))
     return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
   if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
@@ -166,6 +172,7 @@ void SqpSolver::Reset(const Trajectory& x) {
   }
   trust_box_ = options_.initial_trust_box;
   penalty_ = options_.initial_penalty;
+  lm_radius_ = options_.subproblem_initial_radius;
   penalty_increases_ = 0;
   steps_ = 0;
   converged_ = false;
@@ -273,8 +280,11 @@ double SqpSolver::SolveSubproblem(Trajectory* x_new) {
   subproblem_failure_.clear();
   ++statistics_.subproblem_solves;
   const Clock::time_point t0 = Clock::now();
+  ceres_options_.initial_trust_region_radius = lm_radius_;
   ceres::Solve(ceres_options_, &sub->problem, &summary);
   statistics_.subproblem_ms += MsSince(t0);
+  if (options_.subproblem_warm_radius && !summary.iterations.empty())
+    lm_radius_ = std::clamp(summary.iterations.back().trust_region_radius, kMinWarmRadius, kMaxWarmRadius);
   *x_new = sub->x;
   // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
   // squared linearized hinges).

@@ -47,6 +47,18 @@ struct SqpOptions {
   // trial points; on 112 SwitchOpt trials it took the median from 115 to 74 iterations and 558 to 385 ms,
   // success 99.1 -> 100 %; quadratic was cheaper per solve but needed more iterations (131 vs 109).
   std::string subproblem_line_search = "bisection";
+  // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
+  // Ceres' Jacobi-scaled units; its LM damping starts at 1 / radius times the diagonal of J'J). Project
+  // choice: Ceres' default 1e4 is nearly Gauss-Newton, whose steps leave the trust box and switch on hinges
+  // the model ignored; two thirds of those LM iterations were rejected and a 5-iteration solve reached 30 %
+  // of the subproblem's optimal decrease on BM_SqpStep's steps. Started at 1 (damping equal to the
+  // diagonal), 5 iterations reach ~95 %.
+  double subproblem_initial_radius = 1.0;
+  // Whether each subproblem after the first of an Init / SetTrajectory starts Ceres LM at the radius the
+  // previous solve ended with (kept within [1e-3, 1e6]) instead of subproblem_initial_radius: where the
+  // trust box binds LM learns to damp, and near convergence it grows toward Gauss-Newton steps, which a
+  // fixed radius of 1 never reaches (the obstacle test crawled 300 steps without converging).
+  bool subproblem_warm_radius = true;
   // Stagnation (SolveUntilStagnation): stop when the best paper merit improved by less than
   // stagnation_rel * best (or 1e-7 absolute) over the last stagnation_window steps, or after max_steps.
   int stagnation_window = 10;
@@ -150,6 +162,7 @@ class SqpSolver {
   MeritTerms terms_;
   Snapshot best_;
   double trust_box_ = 0, penalty_ = 0;
+  double lm_radius_ = 0;                  // Ceres LM's radius for the next subproblem (Reset sets the initial)
   int penalty_increases_ = 0, steps_ = 0;
   bool converged_ = false;
   std::string convergence_message_, subproblem_failure_;

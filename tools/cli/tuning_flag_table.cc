@@ -75,6 +75,8 @@ std::vector<TuningFlag> BuildTable() {
       Int("stagnation-window", OPTION(sqp.stagnation_window), 1, 10000, "N", "stagnation: steps over which the best merit must improve"),
       Real("stagnation-rel", OPTION(sqp.stagnation_rel), 0.0, 1.0, "R", "stagnation: improvement below this fraction of the best merit"),
       Int("subproblem-iterations", OPTION(sqp.subproblem_iterations), 1, 1000, "N", "Ceres LM iterations per subproblem"),
+      Real("subproblem-radius", OPTION(sqp.subproblem_initial_radius), 1e-6, 1e16, "R", "Ceres LM's initial trust-region radius per subproblem"),
+      Switch("subproblem-warm-radius", OPTION(sqp.subproblem_warm_radius), "1: each subproblem starts Ceres LM at the previous one's final radius; 0: always at --subproblem-radius"),
       Text("subproblem-line-search", OPTION(sqp.subproblem_line_search), "bisection|quadratic|cubic", "Ceres' line search after each LM step"),
   }, &t);
   AddGroup("SwitchOpt", {
