@@ -31,7 +31,7 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   opts.initial_trust_region_radius = o.subproblem_initial_radius;
   opts.num_threads = 1;
   opts.logging_type = ceres::SILENT;
-  opts.function_tolerance = 1e-10;
+  opts.function_tolerance = o.subproblem_function_tolerance;
   opts.gradient_tolerance = 1e-12;
   opts.parameter_tolerance = 1e-10;
   LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
@@ -70,6 +70,8 @@ std::string SqpOptions::Validate() const {
   if (subproblem_iterations < 1) return "subproblem_iterations must be >= 1";
   if (!(subproblem_initial_radius > 0 && subproblem_initial_radius <= 1e16))
     return "subproblem_initial_radius must be in (0, 1e16] (Ceres' max_trust_region_radius)";
+  if (!(subproblem_function_tolerance >= 0 && subproblem_function_tolerance < 1))
+    return "subproblem_function_tolerance must be in [0, 1)";
   if (ceres::LineSearchInterpolationType t; !LineSearchType(subproblem_line_search, &t))
     return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
   if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)

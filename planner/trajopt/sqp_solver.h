@@ -50,15 +50,20 @@ struct SqpOptions {
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
   // Ceres' Jacobi-scaled units; its LM damping starts at 1 / radius times the diagonal of J'J). Project
   // choice: Ceres' default 1e4 is nearly Gauss-Newton, whose steps leave the trust box and switch on hinges
-  // the model ignored; two thirds of those LM iterations were rejected and a 5-iteration solve reached 30 %
-  // of the subproblem's optimal decrease on BM_SqpStep's steps. Started at 1 (damping equal to the
-  // diagonal), 5 iterations reach ~95 %.
+  // the model ignored. On BM_SqpStep's steps half of its LM iterations were rejected (2.55 of 5 successful)
+  // and a 5-iteration solve reached 31 % of the decrease of the subproblem's optimum (200 iterations);
+  // started at 1 (damping equal to the scaled diagonal) and warm (below), 4.2 of 5 succeed and reach 98 %.
   double subproblem_initial_radius = 1.0;
   // Whether each subproblem after the first of an Init / SetTrajectory starts Ceres LM at the radius the
   // previous solve ended with (kept within [1e-3, 1e6]) instead of subproblem_initial_radius: where the
   // trust box binds LM learns to damp, and near convergence it grows toward Gauss-Newton steps, which a
   // fixed radius of 1 never reaches (the obstacle test crawled 300 steps without converging).
   bool subproblem_warm_radius = true;
+  // Ceres' function_tolerance per subproblem: LM stops once an iteration would lower the model by less than
+  // this fraction of its cost, and drops that iteration's step. At 1e-3 (2.4 instead of 5 LM iterations per
+  // solve) or 1e-4 the SQP stopped early on steps it still needed: on 25 pairs SwitchOpt's median best merit
+  // went 0.0044 -> 0.0069 / 0.0050, so the project keeps 1e-10, which never ends a solve early.
+  double subproblem_function_tolerance = 1e-10;
   // Stagnation (SolveUntilStagnation): stop when the best paper merit improved by less than
   // stagnation_rel * best (or 1e-7 absolute) over the last stagnation_window steps, or after max_steps.
   int stagnation_window = 10;

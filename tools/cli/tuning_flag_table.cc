@@ -77,6 +77,7 @@ std::vector<TuningFlag> BuildTable() {
       Int("subproblem-iterations", OPTION(sqp.subproblem_iterations), 1, 1000, "N", "Ceres LM iterations per subproblem"),
       Real("subproblem-radius", OPTION(sqp.subproblem_initial_radius), 1e-6, 1e16, "R", "Ceres LM's initial trust-region radius per subproblem"),
       Switch("subproblem-warm-radius", OPTION(sqp.subproblem_warm_radius), "1: each subproblem starts Ceres LM at the previous one's final radius; 0: always at --subproblem-radius"),
+      Real("subproblem-ftol", OPTION(sqp.subproblem_function_tolerance), 0.0, 0.999, "F", "Ceres LM stops once an iteration lowers the subproblem's cost by less than this fraction"),
       Text("subproblem-line-search", OPTION(sqp.subproblem_line_search), "bisection|quadratic|cubic", "Ceres' line search after each LM step"),
   }, &t);
   AddGroup("SwitchOpt", {
