@@ -76,6 +76,7 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   EXPECT_EQ(summary.statistics.accepted_steps, accepted);
   EXPECT_EQ(summary.statistics.subproblem_solves, subproblems);
   EXPECT_GE(summary.statistics.subproblem_solves, summary.statistics.accepted_steps + summary.statistics.rejected_steps);
+  EXPECT_GT(summary.statistics.rejected_steps, 0) << "the obstacle should make some steps overshoot";
   EXPECT_EQ(summary.statistics.penalty_increases, penalty_changes);
   EXPECT_EQ(summary.statistics.subproblem_failures, 0);
   ASSERT_EQ(summary.termination, "converged");
@@ -113,19 +114,19 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   }
 }
 
-// Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh) overshoots around the post:
-// steps are rejected and the trust box shrinks (the rejection path of Step). The default start (radius 1,
-// then each solve from the previous one's final radius) solves the subproblems closer to their optimum, so
-// the same solve needs fewer SQP steps and rejects fewer (measured: 15 steps against 34). A fixed radius of 1
-// without the warm start crawls (300 steps, max_steps); a warm start from 1e4 took 64.
-TEST_F(SqpSolverTest, WarmLmRadiusNeedsFewerStepsThanCeresDefaultStart) {
-  SqpOptions ceres_start = sqp_;
-  ceres_start.subproblem_initial_radius = 1e4;
-  ceres_start.subproblem_warm_radius = false;
-  SqpSolver before(*world_, problem_, ceres_start, "");
+// Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh; the default) overshoots around
+// the post: steps are rejected and the trust box shrinks. Started at radius 1 and then at the previous
+// solve's final radius, LM solves the subproblems closer to their optimum, so the same solve needs fewer
+// SQP steps and rejects fewer (measured: 15 steps against 34). A fixed radius of 1 without the warm start
+// crawls (300 steps, max_steps); a warm start from 1e4 took 64.
+TEST_F(SqpSolverTest, WarmLmRadiusFromOneNeedsFewerStepsThanCeresDefaultStart) {
+  SqpOptions warm = sqp_;
+  warm.subproblem_initial_radius = 1.0;
+  warm.subproblem_warm_radius = true;
+  SqpSolver before(*world_, problem_, sqp_, "");
   before.Init(target_, seed_);
   const SolveSummary b = before.SolveUntilStagnation();
-  SqpSolver now(*world_, problem_, sqp_, "");
+  SqpSolver now(*world_, problem_, warm, "");
   now.Init(target_, seed_);
   const SolveSummary n = now.SolveUntilStagnation();
   EXPECT_GT(b.statistics.rejected_steps, 0) << "Gauss-Newton-like steps should overshoot around the post";

@@ -48,17 +48,18 @@ struct SqpOptions {
   // success 99.1 -> 100 %; quadratic was cheaper per solve but needed more iterations (131 vs 109).
   std::string subproblem_line_search = "bisection";
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
-  // Ceres' Jacobi-scaled units; its LM damping starts at 1 / radius times the diagonal of J'J). Project
-  // choice: Ceres' default 1e4 is nearly Gauss-Newton, whose steps leave the trust box and switch on hinges
-  // the model ignored. On BM_SqpStep's steps half of its LM iterations were rejected (2.55 of 5 successful)
-  // and a 5-iteration solve reached 31 % of the decrease of the subproblem's optimum (200 iterations);
-  // started at 1 (damping equal to the scaled diagonal) and warm (below), 4.2 of 5 succeed and reach 98 %.
-  double subproblem_initial_radius = 1.0;
+  // Ceres' Jacobi-scaled units: LM's damping starts at 1 / radius times the diagonal of the scaled J'J).
+  // Default Ceres' own 1e4, nearly Gauss-Newton: its steps leave the trust box and switch on hinges the
+  // model ignored; on BM_SqpStep's steps half of its LM iterations are rejected (2.55 of 5 successful) and
+  // a 5-iteration solve reaches 31 % of the decrease of the subproblem's optimum (200 iterations). Radius 1
+  // with subproblem_warm_radius: 4.2 of 5 successful, 98 %, and a third fewer SQP steps on 25 pairs; it is
+  // not the default because it fails tests whose outcome hangs on the SQP's path (README, "The SQP step").
+  double subproblem_initial_radius = 1e4;
   // Whether each subproblem after the first of an Init / SetTrajectory starts Ceres LM at the radius the
-  // previous solve ended with (kept within [1e-3, 1e6]) instead of subproblem_initial_radius: where the
-  // trust box binds LM learns to damp, and near convergence it grows toward Gauss-Newton steps, which a
-  // fixed radius of 1 never reaches (the obstacle test crawled 300 steps without converging).
-  bool subproblem_warm_radius = true;
+  // previous solve ended with (kept within [1e-3, 1e6]) instead of at subproblem_initial_radius. From a
+  // small radius, LM learns to damp where the trust box binds and grows toward Gauss-Newton near
+  // convergence; a fixed radius of 1 never does (the obstacle test crawls for 300 steps).
+  bool subproblem_warm_radius = false;
   // Ceres' function_tolerance per subproblem: LM stops once an iteration would lower the model by less than
   // this fraction of its cost, and drops that iteration's step. At 1e-3 (2.4 instead of 5 LM iterations per
   // solve) or 1e-4 the SQP stopped early on steps it still needed: on 25 pairs SwitchOpt's median best merit
