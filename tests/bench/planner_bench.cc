@@ -202,14 +202,14 @@ std::optional<DrillSeed> FirstReachableDrillSeed(const World& world) {
 
 // Steps from the paper's seed toward the drill's first reachable grasp; the solver is re-initialized
 // whenever it converges so that every timed call is a real step.
-void BM_SqpStep(benchmark::State& state) {
+void SqpSteps(benchmark::State& state, const SqpOptions& options) {
   World& world = Scene10();
   const std::optional<DrillSeed> drill = FirstReachableDrillSeed(world);
   if (!drill) {
     state.SkipWithError("no reachable drill grasp");
     return;
   }
-  SqpSolver solver(world, ProblemOptions{}, SqpOptions{}, "035_power_drill");
+  SqpSolver solver(world, ProblemOptions{}, options, "035_power_drill");
   solver.Init(drill->target, drill->seed);
   const SqpStatistics before = solver.statistics();
   for (auto _ : state) {
@@ -227,7 +227,17 @@ void BM_SqpStep(benchmark::State& state) {
   state.counters["evaluate_ms"] = d.evaluate_ms / steps;
   state.counters["solves_per_step"] = d.subproblem_solves / steps;
 }
+void BM_SqpStep(benchmark::State& state) { SqpSteps(state, SqpOptions{}); }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
+// The same with Ceres LM started at radius 1 and then at each previous solve's final radius (not the default:
+// README, "The SQP step").
+void BM_SqpStepWarmLm(benchmark::State& state) {
+  SqpOptions o;
+  o.subproblem_initial_radius = 1.0;
+  o.subproblem_warm_radius = true;
+  SqpSteps(state, o);
+}
+BENCHMARK(BM_SqpStepWarmLm)->Unit(benchmark::kMillisecond);
 
 // One collision query with gradients (what a linearization does per waypoint) along the seed toward the
 // drill's first reachable grasp on scene 10, waypoint after waypoint of its 30 (sim_bench's BM_CollisionQuery
