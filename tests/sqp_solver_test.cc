@@ -233,6 +233,11 @@ TEST(SqpOptions, ValidateRejectsNonsense) {
   EXPECT_NE(o.Validate(), "");
   o.subproblem_initial_radius = 1e17;
   EXPECT_NE(o.Validate(), "");
+  o = SqpOptions{};
+  o.subproblem_function_tolerance = 1.0;
+  EXPECT_NE(o.Validate(), "");
+  o.subproblem_function_tolerance = -1e-3;
+  EXPECT_NE(o.Validate(), "");
   ProblemOptions p;
   EXPECT_EQ(p.Validate(), "");
   p.num_waypoints = 2;
