@@ -69,7 +69,7 @@ TEST_F(IkTest, RoundTripOnRandomReachableTargets) {
   const int n = 100;
   for (int k = 0; k < n; ++k) {
     const Pose T = Fk(*world_, RandomConfiguration(rng));
-    EXPECT_FALSE(solver.OutOfReach(T.position)) << "the reach bound must be conservative";
+    EXPECT_FALSE(solver.OutOfReach(T)) << "the reach bound must be conservative";
     const IkSolution s = solver.SolveGrasp(T, T, 0.04, k);
     if (!s.reachable) continue;
     ++reachable;
@@ -90,19 +90,46 @@ TEST_F(IkTest, UnreachableTargetsFailFast) {
   GraspIk solver(*world_, CollisionMargins{}, "box", {});
   Pose far = grasps_->WorldGrasp(0);
   far.position += Eigen::Vector3d(2.0, 0, 0);
-  EXPECT_TRUE(solver.OutOfReach(far.position));
+  EXPECT_TRUE(solver.OutOfReach(far));
   IkSolution s = solver.SolveGrasp(far, StandoffPose(far, kDefaultStandoffM), 0.05, 1);
   EXPECT_FALSE(s.reachable);
   EXPECT_EQ(s.failure, "out of reach of the arm");  // the reach test answered before any seed ran
   // Within the reach bound but behind the robot's back, pointing at it: only the seeds' effort bounds it.
   const Pose behind = MakePose(Eigen::Vector3d(-0.45, -0.1, 0.5), Eigen::Quaterniond::Identity());
-  ASSERT_FALSE(solver.OutOfReach(behind.position));
+  ASSERT_FALSE(solver.OutOfReach(behind));
   s = solver.SolveGrasp(behind, StandoffPose(behind, kDefaultStandoffM), 0.05, 2);
   EXPECT_FALSE(s.reachable);
   EXPECT_EQ(s.failure, "no grasp IK solution within tolerances from " + std::to_string(solver.options().seeds) + " seeds");
   const GraspIk::PoseResult from_start = solver.SolvePose(behind, world_->start_configuration());
   EXPECT_FALSE(from_start.converged);
   EXPECT_LE(from_start.iterations, 2 * solver.options().stall_window) << "the stall rule should give up early";
+}
+
+// The reach test uses the frame's orientation: the wrist centre (arm_7's origin) sits at a fixed offset
+// from the grasping frame, so a frame pointing away from the shoulder (wrist beyond it) is out of reach
+// nearer than one pointing at the shoulder (wrist short of it), by twice that offset. A position-only test
+// (the frame's reach) finds both at the same distance. Soundness is RoundTripOnRandomReachableTargets'.
+TEST_F(IkTest, ReachTestPlacesTheWristFromTheFrameOrientation) {
+  GraspIk solver(*world_, CollisionMargins{}, "", {});
+  Kinematics kin(*world_);
+  kin.SetConfiguration(world_->start_configuration());
+  const mjModel* m = world_->model();
+  const auto origin = [&](const char* body) { return Eigen::Vector3d(kin.data()->xpos + 3 * mj_name2id(m, mjOBJ_BODY, body)); };
+  const Pose T0 = kin.FramePose(world_->FrameSite(RightArm().grasp_frame));
+  const Eigen::Vector3d offset = T0.rotation.conjugate() * (origin("arm_right_7_link") - T0.position);
+  ASSERT_GT(offset.norm(), 0.1) << "arm_7's origin should be the gripper's length from the frame";
+  const Eigen::Vector3d shoulder = origin("arm_right_1_link");
+  const Eigen::Vector3d u = Eigen::Vector3d(1, -0.5, 0).normalized();  // forward and to the right arm's side
+  // First distance from the shoulder along u at which the frame, its wrist offset along +u or -u, is out of reach.
+  const auto first_out = [&](double sign) {
+    const Eigen::Quaterniond R = Eigen::Quaterniond::FromTwoVectors(offset, sign * u);
+    for (double d = 0.3; d < 2.0; d += 0.002)
+      if (solver.OutOfReach(MakePose(shoulder + d * u, R))) return d;
+    return 2.0;
+  };
+  const double pointing_away = first_out(+1), pointing_back = first_out(-1);
+  EXPECT_LT(pointing_away, 1.2);
+  EXPECT_NEAR(pointing_back - pointing_away, 2 * offset.norm(), 0.03);
 }
 
 TEST_F(IkTest, GraspSolutionsMatchPosesFingersAndAreCollisionFree) {

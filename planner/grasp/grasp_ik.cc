@@ -25,18 +25,25 @@ GraspIk::GraspIk(const World& world, const CollisionMargins& margins, const std:
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("IK options: " + why);
   if (const std::string why = margins.Validate(); !why.empty()) throw std::invalid_argument("collision margins: " + why);
   // Reach bound: body origins lie on their joints' axes (URDF: joint frame = child frame), so the distance
-  // between consecutive origins along the chain never changes; their sum bounds the reach.
+  // between consecutive origins along the chain never changes; their sum from the shoulder bounds the reach
+  // of the wrist centre: the origin of the lowest body with a joint, rigidly attached to the grasping frame.
   const mjModel* m = world.model();
   const std::string& shoulder_link = world.group().shoulder_link;
   const int shoulder = mj_name2id(m, mjOBJ_BODY, shoulder_link.c_str());
   if (shoulder < 0) throw std::runtime_error("robot model has no body " + shoulder_link);
   const mjData* d = kin_.data();
   int b = m->site_bodyid[site_];
-  reach_m_ = (Eigen::Vector3d(d->site_xpos + 3 * site_) - Eigen::Vector3d(d->xpos + 3 * b)).norm();
+  for (; m->body_jntnum[b] == 0; b = m->body_parentid[b])
+    if (b == shoulder || b <= 0) throw std::runtime_error(world.grasp_frame() + " has no joint below " + shoulder_link);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_site(d->site_xmat + 9 * site_);
+  wrist_in_frame_ = R_site.transpose() * (Eigen::Vector3d(d->xpos + 3 * b) - Eigen::Vector3d(d->site_xpos + 3 * site_));
   for (; b != shoulder; b = m->body_parentid[b]) {
     if (b <= 0) throw std::runtime_error(world.grasp_frame() + " is not below " + shoulder_link);
     reach_m_ += (Eigen::Vector3d(d->xpos + 3 * b) - Eigen::Vector3d(d->xpos + 3 * m->body_parentid[b])).norm();
   }
+  // A solution meets its target within the tolerances: the wrist centre moves by at most the position
+  // tolerance plus the chord the orientation tolerance sweeps at the wrist's distance from the frame.
+  reach_slack_m_ = options.position_tolerance_m + wrist_in_frame_.norm() * options.orientation_tolerance_rad + 1e-6;
   JointVector q = world.start_configuration();
   q[0] = lower_[0];
   kin_.SetConfiguration(q);
@@ -46,10 +53,11 @@ GraspIk::GraspIk(const World& world, const CollisionMargins& margins, const std:
   shoulder_high_ = Eigen::Vector3d(d->xpos + 3 * shoulder);
 }
 
-bool GraspIk::OutOfReach(const Eigen::Vector3d& p) const {
+bool GraspIk::OutOfReach(const Pose& T_world_frame) const {
+  const Eigen::Vector3d p = T_world_frame.position + T_world_frame.rotation * wrist_in_frame_;
   const Eigen::Vector3d s = shoulder_high_ - shoulder_low_;
   const double t = s.squaredNorm() > 0 ? std::clamp((p - shoulder_low_).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (p - (shoulder_low_ + t * s)).norm() > reach_m_ + 1e-6;
+  return (p - (shoulder_low_ + t * s)).norm() > reach_m_ + reach_slack_m_;
 }
 
 std::string GraspIk::CollisionAt(const JointVector& q) {
@@ -95,7 +103,7 @@ bool GraspIk::SolveStandoff(const Pose& T_world_standoff, const JointVector& q_g
 IkSolution GraspIk::SolveGrasp(const Pose& T_world_grasp, const Pose& T_world_standoff, double opening_m,
                                 uint64_t seed_key) {
   IkSolution out;
-  if (OutOfReach(T_world_grasp.position) || OutOfReach(T_world_standoff.position)) {
+  if (OutOfReach(T_world_grasp) || OutOfReach(T_world_standoff)) {
     out.failure = "out of reach of the arm";
     return out;
   }

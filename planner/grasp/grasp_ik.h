@@ -58,9 +58,11 @@ class GraspIk {
 
   // "" if q violates no safety margin (CollisionQuery: violation > 0), else a one-line description.
   std::string CollisionAt(const JointVector& q);
-  // Quick exact test: no configuration within the torso range can bring the grasping frame to `p_world` (the
-  // summed link lengths from the shoulder to the frame cannot span the distance).
-  bool OutOfReach(const Eigen::Vector3d& p_world) const;
+  // Quick exact test: no configuration within the torso range can bring the grasping frame to `T_world_frame`
+  // within the IK's tolerances. The links from the last joint's body to the grasping frame are rigid, so the
+  // pose fixes where that body's origin (the wrist centre) must be; the summed link lengths from the
+  // shoulder to the wrist centre cannot span the distance from the shoulder's torso-travel segment.
+  bool OutOfReach(const Pose& T_world_frame) const;
 
   const IkOptions& options() const { return options_; }
 
@@ -76,7 +78,9 @@ class GraspIk {
   int site_;
   JointVector lower_, upper_;
   Eigen::Vector3d shoulder_low_, shoulder_high_;  // shoulder (arm_<side>_1) origin at the torso's limits
-  double reach_m_ = 0.0;
+  Eigen::Vector3d wrist_in_frame_;  // the last joint's body origin in the grasping frame (m): fixed
+  double reach_m_ = 0.0;            // summed link lengths from the shoulder's origin to the wrist centre
+  double reach_slack_m_ = 0.0;      // how far the IK's tolerances let the wrist centre move
   std::vector<ContactPair> pairs_;  // scratch
 };
 
