@@ -51,8 +51,7 @@ ArmStep DampedStep(Eigen::Matrix<double, Rows, kArmDof> J, const Eigen::Matrix<d
   using Square = Eigen::Matrix<double, Rows, Rows>;
   ArmStep dq;
   for (int pass = 0; pass < 2; ++pass) {
-    // lazyProduct: a 6x8 by 8x6 product is at the size where Eigen would otherwise dispatch to its GEMM.
-    const Square A = J.lazyProduct(J.transpose()) + lambda * lambda * Square::Identity(J.rows(), J.rows());
+    const Square A = J * J.transpose() + lambda * lambda * Square::Identity(J.rows(), J.rows());
     dq = J.transpose() * A.ldlt().solve(e);
     bool dropped = false;
     for (int i = 0; i < kArmDof; ++i)
