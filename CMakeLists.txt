@@ -11,6 +11,8 @@ add_compile_options(-Wall -Wextra)
 
 option(SWITCHOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWITCHOPT_BENCHMARKS "Build the Google Benchmark programs (never run by ctest)" ON)
+# Unity builds and precompiled headers (both on by default without ccache): cmake/build_speed.cmake.
+include(cmake/build_speed.cmake)
 if(SWITCHOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -64,3 +66,5 @@ if(BUILD_TESTING)
   find_package(GTest CONFIG REQUIRED)
   add_subdirectory(tests)
 endif()
+
+switchopt_apply_precompiled_headers()

@@ -2,9 +2,10 @@
 
 #include <cmath>
 
+#include "models/angles.h"
+
 namespace switchopt::render {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double Dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 }  // namespace
 

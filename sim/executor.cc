@@ -4,11 +4,12 @@
 #include <stdexcept>
 
 #include "sim/grasp_run.h"
+#include "sim/option_check.h"
 
 namespace switchopt {
 namespace {
 
-std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
+using option_check::Check;
 
 void Judge(const ExecutionOptions& options, ExecutionResult* r) {
   char buf[160];

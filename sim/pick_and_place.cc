@@ -5,14 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/angles.h"
 #include "sim/grasp_run.h"
+#include "sim/option_check.h"
 
 namespace switchopt {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string Check(bool ok, const std::string& what) { return ok ? "" : what; }
+using option_check::Check;
 
 // The planning-vector index of arm_<side>_1_joint: the torso comes first.
 constexpr int kShoulderJointIndex = kTorsoIndex + 1;

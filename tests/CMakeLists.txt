@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# The sanitizer build (SWITCHOPT_SANITIZE) tells the tests so: tests against a dense sampled reference draw
+# fewer random cases there (tests/primitive_distance_test.cc says why).
+if(SWITCHOPT_SANITIZE)
+  add_compile_definitions(SWITCHOPT_SANITIZER_BUILD=1)
+endif()
+
 # SWITCHOPT_TESTS_PER_BINARY=ON registers each test binary as one ctest test (all of its cases in one
 # process) instead of one ctest test per case: CI's sanitizer pass uses it, where every process start (the
 # instrumented MuJoCo model compile, the fixtures' Worlds) costs several times what it does in Release, and

@@ -23,6 +23,16 @@ namespace {
 
 using Type = ConvexSolid::Type;
 constexpr double kPi = 3.14159265358979323846;
+
+// Random cases of the tests against a dense sampled reference. CI's sanitizer pass looks for memory errors
+// and undefined behaviour on the same code paths, not for statistics, and each case costs ~60x its Release
+// time there (ASan + UBSan at -O1, measured): it draws a sixth of them.
+#ifdef SWITCHOPT_SANITIZER_BUILD
+constexpr int kDenseReferenceTrials = 10;
+#else
+constexpr int kDenseReferenceTrials = 60;
+#endif
+
 const Type kAllTypes[] = {Type::kBox, Type::kCylinder, Type::kCapsule, Type::kSphere, Type::kHalfSpace};
 
 const char* Name(Type t) {
@@ -249,7 +259,7 @@ TEST(PrimitiveDistanceTest, SegmentDistancesMatchDenseSampling) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (Type type : kAllTypes) {
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < kDenseReferenceTrials; ++trial) {
       const ConvexSolid s = RandomSolid(type, rng);
       const Eigen::Vector3d a = s.center + 0.15 * Eigen::Vector3d(u(rng), u(rng), u(rng));
       const Eigen::Vector3d b = a + 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));
@@ -358,7 +368,7 @@ TEST(PrimitiveDistanceTest, RandomCapsuleContactsMatchDenseSampling) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (Type type : kAllTypes)
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < kDenseReferenceTrials; ++trial) {
       const ConvexSolid s = RandomSolid(type, rng);
       const Eigen::Vector3d a = s.center + 0.2 * Eigen::Vector3d(u(rng), u(rng), u(rng));
       const Eigen::Vector3d b = a + 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));

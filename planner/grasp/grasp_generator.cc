@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "models/angles.h"
 #include "models/planning_group.h"
 #include "models/pose_math.h"
 #include "planner/grasp/gripper_model.h"
@@ -18,8 +19,6 @@
 
 namespace switchopt {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The generator's draws (sim/seeded_stream.h: the same stream on every standard library).
 class Rng {

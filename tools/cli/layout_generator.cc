@@ -12,13 +12,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/angles.h"
 #include "sim/mujoco_errors.h"
 #include "sim/seeded_stream.h"
 
 namespace switchopt {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string Num(double v) {  // 9 digits: see make_scenes.py fmt() (a rounded quaternion topples standing boxes)
   char buf[32];

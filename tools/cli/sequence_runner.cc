@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "models/angles.h"
 #include "models/content_hash.h"
 #include "models/output_file.h"
 #include "tools/cli/bench_inputs.h"
@@ -21,7 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kPi = 3.14159265358979323846;
 // An object whose origin lies this far below the table surface, or outside the top's footprint, has left
 // the table (fell off, or dropped beside it at the drop-off): it leaves the scene.
 constexpr double kBelowTableM = 0.05;
