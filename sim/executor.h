@@ -55,6 +55,11 @@ struct ExecutionOptions {
   // the finger pads already have 3 steps). With 0.02 s a 16 g marker pinched at 10 N is pressed 2.5 cm into
   // the table (the sink is ~ force / (mass k_contact), k_contact ~ 1 / timeconst^2); 5 steps, 16x stiffer.
   double contact_timeconst_steps = 0.0;  // 0 or >= 2 (the physics sequences use 5)
+  // Friction impedance ratio (PhysicsSession::SetFrictionImpedanceRatio, MuJoCo's impratio): how firmly a
+  // contact's friction holds a load inside its cone. With the model's 5, pinched light objects slid out of
+  // the pads under their own weight within seconds (soft-friction creep: the marker 8 times in the all-20
+  // sequences); 50 keeps them (`sequence --replay` of that run's 27 failed executions: 17 placed).
+  double friction_impratio = 50.0;       // >= 1
   // Speed only: the solver on sparse Jacobians (PhysicsSession::UseSparseJacobian); false = MuJoCo's choice.
   bool sparse_jacobian = false;
 

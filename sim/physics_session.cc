@@ -55,6 +55,11 @@ void PhysicsSession::SetContactTimeConstant(double timeconst_s) {
     if (!world_.IsRobotGeom(g)) model_->geom_solref[mjNREF * g] = timeconst_s;
 }
 
+void PhysicsSession::SetFrictionImpedanceRatio(double ratio) {
+  if (!(ratio >= 1)) throw std::invalid_argument("SetFrictionImpedanceRatio: ratio must be >= 1");
+  model_->opt.impratio = ratio;
+}
+
 void PhysicsSession::SetFingerForceLimit(double force_n, double overtravel_m) {
   if (!(force_n > 0) || !(overtravel_m >= 0))
     throw std::invalid_argument("SetFingerForceLimit: force_n must be > 0 and overtravel_m >= 0");

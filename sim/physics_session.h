@@ -42,6 +42,13 @@ class PhysicsSession {
   // force far above its weight sinks by ~ force / (mass * stiffness); a smaller time constant is stiffer.
   void SetContactTimeConstant(double timeconst_s);
 
+  // Sets MuJoCo's impratio (>= 1; the model's is 5): the ratio of the friction constraints' impedance to the
+  // normal one's on elliptic cones. MuJoCo's friction is soft: a contact carrying a steady tangential load
+  // well inside its friction cone still slides, the slower the larger this ratio. A 16 g marker pinched at
+  // 10 N per finger crept down through the pads at ~2 mm/s with 5 and dropped out during the hold; with 50
+  // it stays. The normal direction is unchanged (contact stiffness: SetContactTimeConstant).
+  void SetFrictionImpedanceRatio(double ratio);
+
   // The constraint solver on sparse Jacobians (MuJoCo picks dense below 60 dofs): the same equations, other
   // round-off; 0.79x the CPU time of a pick-and-place execution (2 attempts replayed, README).
   void UseSparseJacobian();

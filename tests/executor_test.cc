@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sim/executor.h"
+#include "sim/grasp_run.h"
 #include "sim/kinematics.h"
 #include "sim/pick_and_place.h"
 #include "sim/physics_session.h"
@@ -165,6 +166,44 @@ TEST(PhysicsSessionTest, StiffObjectContactsKeepAPressedMarkerOnTheTableTop) {
   EXPECT_EQ(PickAndPlaceOptions{}.execution.contact_timeconst_steps, 5.0);
 }
 
+// How far (m) scene 65's gelatin box (lying flat: it cannot roll) slides over the table in 2 s under a
+// steady sideways push of a third of what its friction can resist (friction 1 against the table: a third
+// of its weight), at MuJoCo impratio `ratio`. Static friction should hold it; MuJoCo's soft friction lets
+// it creep.
+double BoxCreep(double ratio) {
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  session.SetContactTimeConstant(5 * 0.002);
+  session.SetFrictionImpedanceRatio(ratio);
+  const int body = world->ObjectBody("009_gelatin_box");
+  const mjModel* m = session.model();
+  mjData* d = const_cast<mjData*>(session.data());  // the test pushes the body
+  const int x = m->jnt_qposadr[m->body_jntadr[body]];
+  for (int s = 0; s < 100; ++s) session.Step();  // settle
+  const double x0 = d->qpos[x];
+  d->xfrc_applied[6 * body + 0] = m->body_subtreemass[body] * 9.81 / 3;
+  for (int s = 0; s < 1000; ++s) session.Step();
+  return std::abs(d->qpos[x] - x0);
+}
+
+TEST(PhysicsSessionTest, FrictionImpedanceRatioStopsCreepUnderASteadyLoad) {
+  // The creep that let pinched markers slide out of the pads during the hold (README, physics of an
+  // attempt). Measured: 5 (the model's) slides it 0.2 mm in 2 s, 50 (the execution default) 0.02 mm.
+  const double creep_model = BoxCreep(5), creep_default = BoxCreep(ExecutionOptions{}.friction_impratio);
+  std::printf("box creep in 2 s: impratio 5 %.4f m, %g %.5f m\n", creep_model, ExecutionOptions{}.friction_impratio, creep_default);
+  EXPECT_GT(creep_model, 0.0);
+  EXPECT_LT(creep_default, 0.2 * creep_model);
+  EXPECT_EQ(ExecutionOptions{}.friction_impratio, 50.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.execution.friction_impratio, 50.0);
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  EXPECT_THROW(session.SetFrictionImpedanceRatio(0.5), std::invalid_argument);
+  // Every execution (ExecuteGrasp, ExecutePickAndPlace) runs its physics with the option's ratio.
+  ExecutionOptions o;
+  o.friction_impratio = 42;
+  EXPECT_EQ(GraspRun(*world, "009_gelatin_box", o).session().model()->opt.impratio, 42);
+}
+
 TEST(PhysicsSessionTest, ContactTimeConstantLeavesTheRobotsOwnContacts) {
   const std::unique_ptr<World> world = World::Load(65);
   PhysicsSession session(*world, 0.002, true);
@@ -186,6 +225,9 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   PickAndPlaceOptions o;
   o.execution.contact_timeconst_steps = 1.0;  // below MuJoCo's stable 2 steps
   EXPECT_NE(o.Validate().find("contact_timeconst_steps"), std::string::npos);
+  o = {};
+  o.execution.friction_impratio = 0.5;  // MuJoCo's impratio is >= 1
+  EXPECT_NE(o.Validate().find("friction_impratio"), std::string::npos);
   o = {};
   o.carry_velocity_scale = 0;
   EXPECT_NE(o.Validate().find("carry_velocity_scale"), std::string::npos);

@@ -107,6 +107,8 @@ std::vector<TuningFlag> BuildTable() {
            "squeeze force limit per finger, N (URDF effort 16; SceneReplica closes the Fetch's with its maximum)"),
       Real("contact-timeconst-steps", OPTION(pick_and_place.execution.contact_timeconst_steps), 0.0, 1000.0, "K",
            "every contact's time constant in physics timesteps (0 = MuJoCo's 0.02 s, else >= 2; smaller is stiffer)"),
+      Real("friction-impratio", OPTION(pick_and_place.execution.friction_impratio), 1.0, 1000.0, "R",
+           "friction impedance ratio (MuJoCo's impratio; larger: less creep of a held object through the pads)"),
       Real("lift-height", OPTION(pick_and_place.execution.lift_height_m), 0.01, 0.5, "H", "lift of the grasping frame, m (SceneReplica: 0.25)"),
       Real("drop-off-x", OPTION(pick_and_place.drop_off_x_m), 0.0, 2.0, "X", "carry target: world x of the grasping frame, m (SceneReplica: 0.78)"),
       Real("swing-deg", OPTION(pick_and_place.swing_deg), 1e-3, 120.0, "A", "shoulder swing outward from straight ahead, deg (SceneReplica: 60)"),
