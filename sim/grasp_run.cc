@@ -60,7 +60,8 @@ Reference HoldReference(const JointVector& q_hold) {
 }
 
 std::vector<JointVector> CartesianWaypoints(const World& world, const std::string& target, const JointVector& q0,
-                                            const Eigen::Vector3d& delta_m, int steps) {
+                                            const Eigen::Vector3d& delta_m, int steps,
+                                            const Eigen::AngleAxisd& turn_world) {
   Kinematics kin(world);  // full model: the clearances
   PoseIk ik(world);
   const CollisionQuery query(world, CollisionMargins{}, target);
@@ -72,7 +73,8 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
   const double rise = std::max(0.0, delta_m.z());
   for (int k = 1; k <= steps; ++k) {
     // (d k) / steps, not d (k / steps): the same rounding as the lift always had.
-    const Pose T = MakePose(T0.position + delta_m * static_cast<double>(k) / steps, T0.rotation);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(turn_world.angle() * k / steps, turn_world.axis()));
+    const Pose T = MakePose(T0.position + delta_m * static_cast<double>(k) / steps, turn * T0.rotation);
     if (rise > 0) q[kTorsoIndex] = std::min(q0[kTorsoIndex] + rise * k / steps, torso_top);
     for (int it = 0; it < kMoveIkIterations; ++it) {
       kin.SetConfiguration(q);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <functional>
 #include <set>
 #include <string>
@@ -26,13 +27,15 @@ Reference PathReference(const TimedPath& path);  // `path` must outlive the refe
 Reference FingerRampReference(const JointVector& q_open, double finger_q, double ramp_s);
 Reference HoldReference(const JointVector& q_hold);
 
-// Waypoints that move the grasping frame by `delta_m` (world frame) in `steps` equal straight steps at a
-// constant orientation, from q0, keeping the planner's clearances (self and environment; the held object
-// `target` excepted) where the straight move allows. A move with an upward part raises the torso first
+// Waypoints that move the grasping frame by `delta_m` (world frame) in `steps` equal straight steps, from
+// q0, keeping the planner's clearances (self and environment; the held object `target` excepted) where the
+// straight move allows. The orientation stays q0's, or turns by `turn_world` (a rotation about a world axis
+// through the frame's origin) in equal parts of its angle. A move with an upward part raises the torso first
 // (vertical, it carries both arms and the head, so no arm-body distance changes); pose IK steps of torso +
 // arm (sim/pose_ik.h) with the violated clearances stacked in take the rest. Fingers keep q0's values.
 std::vector<JointVector> CartesianWaypoints(const World& world, const std::string& target, const JointVector& q0,
-                                            const Eigen::Vector3d& delta_m, int steps);
+                                            const Eigen::Vector3d& delta_m, int steps,
+                                            const Eigen::AngleAxisd& turn_world = Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()));
 
 // The gripper's widest opening (m): both fingers at their 0.045 m stop.
 constexpr double kMaxFingerOpeningM = 0.09;

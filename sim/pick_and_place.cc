@@ -60,15 +60,39 @@ JointVector CarryToDropOff(GraspRun& run, const World& world, const std::string&
   return run.RunPhase("swing", swing.duration_s(), PathReference(swing));
 }
 
-// "release": fingers fully open, then the grasping frame backs off along its approach axis (world
-// direction of the frame's +x, the axis the standoff is taken along); returns the final reference.
+// The grasping frame's approach axis (its +x, the axis the standoff is taken along) in the world at q.
+Eigen::Vector3d ApproachAxis(const World& world, const JointVector& q) {
+  Kinematics kin(world);
+  kin.SetConfiguration(q);
+  return kin.FramePose(world.FrameSite(world.grasp_frame())).rotation.toRotationMatrix().col(0);
+}
+
+}  // namespace
+
+Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg) {
+  const Eigen::Vector3d down(0, 0, -1);
+  const Eigen::Vector3d axis = approach.cross(down);
+  const double to_down = std::atan2(axis.norm(), approach.dot(down));  // angle from the approach to straight down
+  if (axis.norm() < 1e-9) return Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ());
+  return Eigen::AngleAxisd(std::min(tilt_deg * kPi / 180.0, to_down), axis.normalized());
+}
+
+namespace {
+
+// "release": fingers fully open; the fingers tilt down (ReleaseTilt), so that an object left resting on a
+// finger (a drill's motor over the top finger, a mug's handle) slides off its end; then the grasping frame
+// backs off along its approach axis; returns the final reference.
 JointVector Release(GraspRun& run, const World& world, const std::string& target, JointVector q,
                     const PickAndPlaceOptions& options) {
   q = run.RunPhase("release", options.release_open_s, FingerRampReference(q, kMaxFingerOpeningM / 2, options.release_open_s));
+  const Eigen::AngleAxisd tilt = ReleaseTilt(ApproachAxis(world, q), options.release_tilt_deg);
+  if (tilt.angle() > 0) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(tilt.angle() / (5 * kPi / 180))));  // 5 deg waypoints
+    const TimedPath down(CartesianWaypoints(world, target, q, Eigen::Vector3d::Zero(), steps, tilt), run.Limits());
+    q = run.RunPhase("release", down.duration_s(), PathReference(down));
+  }
   if (options.release_retreat_m > 0) {
-    Kinematics kin(world);
-    kin.SetConfiguration(q);
-    const Eigen::Vector3d approach = kin.FramePose(world.FrameSite(world.grasp_frame())).rotation.toRotationMatrix().col(0);
+    const Eigen::Vector3d approach = ApproachAxis(world, q);
     const int steps = std::max(1, static_cast<int>(std::ceil(options.release_retreat_m / 0.01)));  // 1 cm waypoints
     const TimedPath back(CartesianWaypoints(world, target, q, -options.release_retreat_m * approach, steps), run.Limits());
     q = run.RunPhase("release", back.duration_s(), PathReference(back));
@@ -87,6 +111,7 @@ std::string PickAndPlaceOptions::Validate() const {
         Check(carry_velocity_scale > 0 && carry_velocity_scale <= 1, "carry_velocity_scale must be in (0, 1]"),
         Check(carry_max_acceleration > 0, "carry_max_acceleration must be > 0"),
         Check(release_retreat_m >= 0 && release_retreat_m <= 0.3, "release_retreat_m must be in [0, 0.3] m"),
+        Check(release_tilt_deg >= 0 && release_tilt_deg <= 90, "release_tilt_deg must be in [0, 90]"),
         Check(release_open_s > 0, "release_open_s must be > 0"),
         Check(release_settle_s >= 0.2, "release_settle_s must be >= 0.2 s")})
     if (!e.empty()) return "PickAndPlaceOptions: " + e;

@@ -9,9 +9,10 @@
 //              that joint's axis, toward the arm's own side (right arm to -y, left arm to +y); the Fetch's
 //              pan goes to the absolute angle +-60 deg, where 0 points straight ahead, which is the same
 //              place for a pan joint at the arm's root. Clamped to the joint's limits;
-//   "release": the fingers open fully, the grasping frame backs off release_retreat_m along its approach
-//              axis, and everything settles for release_settle_s (also after a failed grasp, so that the
-//              scene left behind is at rest).
+//   "release": the fingers open fully, the open hand turns its approach axis release_tilt_deg toward
+//              straight down (ReleaseTilt), the grasping frame backs off release_retreat_m along its
+//              approach axis, and everything settles for release_settle_s (also after a failed grasp, so
+//              that the scene left behind is at rest).
 // Judgement: held_after_lift = the object rose >= execution.min_height_gain_m and both fingers touch it at
 // the end of the hold (contacts with anything else do not fail a pick: they show up as collisions and as
 // disturbed objects); released_at_drop_off = held, and after the release no finger touches it and its
@@ -19,6 +20,7 @@
 // Frames: world (== base_footprint), metres, radians, seconds.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
@@ -43,6 +45,11 @@ struct PickAndPlaceOptions {
   // came in), so an object resting on a finger (a mug's handle, a drill's grip) slides off before the
   // release is judged; 0 = no retreat.
   double release_retreat_m = 0.10;      // in [0, 0.3]
+  // Before the retreat, the open hand turns its approach axis this far toward straight down (no further than
+  // down; a top-down grasp does not turn), about the horizontal axis across it: an object left resting on top
+  // of a finger (the drill's motor over a finger, the grip of a side grasp) slides off the fingertips
+  // instead of riding back with the retreat. 0 = no tilt.
+  double release_tilt_deg = 60.0;       // in [0, 90]
   double release_settle_s = 1.5;  // settling after the fingers opened (s), >= 0.2: a dropped object lands
 
   // SceneReplica's grasp phases on the TIAGo++: the +0.25 m lift; object and table contacts 5 timesteps
@@ -80,6 +87,10 @@ std::vector<ObjectPose> ObjectPoses(const World& world, const std::vector<double
 
 // Whether a world point lies above the footprint of the table top (the highest box of body "table"), in x, y.
 bool OverTableTop(const World& world, const std::array<double, 3>& p_world);
+
+// The release's turn of the open hand: about the horizontal axis approach x down, by tilt_deg or the angle
+// from `approach` (world unit vector) to straight down if that is less; angle 0 for a hand pointing down.
+Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg);
 
 // `waypoints` and grasp_opening_m as ExecuteGrasp's. Throws std::invalid_argument for invalid options, an
 // empty or non-finite plan, an unknown object or a bad opening.

@@ -220,6 +220,25 @@ TEST(PhysicsSessionTest, ContactTimeConstantLeavesTheRobotsOwnContacts) {
   EXPECT_THROW(session.SetContactTimeConstant(0), std::invalid_argument);
 }
 
+TEST(PickAndPlaceTest, ReleaseTiltTurnsTheApproachTowardStraightDownAndNoFurther) {
+  const Eigen::Vector3d down(0, 0, -1);
+  // A side grasp (horizontal approach): 60 deg down, about a horizontal axis.
+  const Eigen::Vector3d side = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::AngleAxisd t = ReleaseTilt(side, 60);
+  EXPECT_NEAR(t.angle(), 60 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(t.axis().z(), 0, 1e-12);
+  EXPECT_NEAR((t * side).z(), -std::sin(60 * M_PI / 180), 1e-12);
+  // Already 70 deg down: a 60 deg tilt stops at straight down (20 deg).
+  const Eigen::Vector3d steep(std::cos(70 * M_PI / 180), 0, -std::sin(70 * M_PI / 180));
+  const Eigen::AngleAxisd s = ReleaseTilt(steep, 60);
+  EXPECT_NEAR(s.angle(), 20 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(((s * steep) - down).norm(), 0, 1e-9);
+  // A top-down grasp does not turn; neither does a tilt of 0.
+  EXPECT_EQ(ReleaseTilt(down, 60).angle(), 0.0);
+  EXPECT_EQ(ReleaseTilt(side, 0).angle(), 0.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 60.0);
+}
+
 TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   EXPECT_EQ(PickAndPlaceOptions{}.Validate(), "");
   PickAndPlaceOptions o;
@@ -237,6 +256,9 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   o = {};
   o.release_retreat_m = 0.5;
   EXPECT_NE(o.Validate().find("release_retreat_m"), std::string::npos);
+  o = {};
+  o.release_tilt_deg = 95;
+  EXPECT_NE(o.Validate().find("release_tilt_deg"), std::string::npos);
 }
 
 }  // namespace
