@@ -60,7 +60,8 @@ Reference HoldReference(const JointVector& q_hold) {
 }
 
 std::vector<JointVector> CartesianWaypoints(const World& world, const std::string& target, const JointVector& q0,
-                                            const Eigen::Vector3d& delta_m, int steps) {
+                                            const Eigen::Vector3d& delta_m, int steps,
+                                            const Eigen::AngleAxisd& turn_world) {
   Kinematics kin(world);  // full model: the clearances
   PoseIk ik(world);
   const CollisionQuery query(world, CollisionMargins{}, target);
@@ -72,7 +73,8 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
   const double rise = std::max(0.0, delta_m.z());
   for (int k = 1; k <= steps; ++k) {
     // (d k) / steps, not d (k / steps): the same rounding as the lift always had.
-    const Pose T = MakePose(T0.position + delta_m * static_cast<double>(k) / steps, T0.rotation);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(turn_world.angle() * k / steps, turn_world.axis()));
+    const Pose T = MakePose(T0.position + delta_m * static_cast<double>(k) / steps, turn * T0.rotation);
     if (rise > 0) q[kTorsoIndex] = std::min(q0[kTorsoIndex] + rise * k / steps, torso_top);
     for (int it = 0; it < kMoveIkIterations; ++it) {
       kin.SetConfiguration(q);
@@ -94,6 +96,7 @@ GraspRun::GraspRun(const World& world, const std::string& target, const Executio
       target_body_(world.ObjectBody(target)) {
   session_.SetFingerForceLimit(options.close_force_n, options.close_overtravel_m);
   if (options.sparse_jacobian) session_.UseSparseJacobian();
+  session_.SetFrictionImpedanceRatio(options.friction_impratio);
   if (options.contact_timeconst_steps > 0) session_.SetContactTimeConstant(options.contact_timeconst_steps * options.timestep_s);
   for (int f = 0; f < 2; ++f) finger_body_[f] = mj_name2id(world.model(), mjOBJ_BODY, world.group().finger_links[f].c_str());
   target_qpos_z_ = world.model()->jnt_qposadr[world.model()->body_jntadr[target_body_]] + 2;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sim/executor.h"
+#include "sim/grasp_run.h"
 #include "sim/kinematics.h"
 #include "sim/pick_and_place.h"
 #include "sim/physics_session.h"
@@ -165,6 +166,44 @@ TEST(PhysicsSessionTest, StiffObjectContactsKeepAPressedMarkerOnTheTableTop) {
   EXPECT_EQ(PickAndPlaceOptions{}.execution.contact_timeconst_steps, 5.0);
 }
 
+// How far (m) scene 65's gelatin box (lying flat: it cannot roll) slides over the table in 2 s under a
+// steady sideways push of a third of what its friction can resist (friction 1 against the table: a third
+// of its weight), at MuJoCo impratio `ratio`. Static friction should hold it; MuJoCo's soft friction lets
+// it creep.
+double BoxCreep(double ratio) {
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  session.SetContactTimeConstant(5 * 0.002);
+  session.SetFrictionImpedanceRatio(ratio);
+  const int body = world->ObjectBody("009_gelatin_box");
+  const mjModel* m = session.model();
+  mjData* d = const_cast<mjData*>(session.data());  // the test pushes the body
+  const int x = m->jnt_qposadr[m->body_jntadr[body]];
+  for (int s = 0; s < 100; ++s) session.Step();  // settle
+  const double x0 = d->qpos[x];
+  d->xfrc_applied[6 * body + 0] = m->body_subtreemass[body] * 9.81 / 3;
+  for (int s = 0; s < 1000; ++s) session.Step();
+  return std::abs(d->qpos[x] - x0);
+}
+
+TEST(PhysicsSessionTest, FrictionImpedanceRatioStopsCreepUnderASteadyLoad) {
+  // The creep that let pinched markers slide out of the pads during the hold (README, physics of an
+  // attempt). Measured: 5 (the model's) slides it 0.2 mm in 2 s, 50 (the execution default) 0.02 mm.
+  const double creep_model = BoxCreep(5), creep_default = BoxCreep(ExecutionOptions{}.friction_impratio);
+  std::printf("box creep in 2 s: impratio 5 %.4f m, %g %.5f m\n", creep_model, ExecutionOptions{}.friction_impratio, creep_default);
+  EXPECT_GT(creep_model, 0.0);
+  EXPECT_LT(creep_default, 0.2 * creep_model);
+  EXPECT_EQ(ExecutionOptions{}.friction_impratio, 50.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.execution.friction_impratio, 50.0);
+  const std::unique_ptr<World> world = World::Load(65);
+  PhysicsSession session(*world, 0.002, true);
+  EXPECT_THROW(session.SetFrictionImpedanceRatio(0.5), std::invalid_argument);
+  // Every execution (ExecuteGrasp, ExecutePickAndPlace) runs its physics with the option's ratio.
+  ExecutionOptions o;
+  o.friction_impratio = 42;
+  EXPECT_EQ(GraspRun(*world, "009_gelatin_box", o).session().model()->opt.impratio, 42);
+}
+
 TEST(PhysicsSessionTest, ContactTimeConstantLeavesTheRobotsOwnContacts) {
   const std::unique_ptr<World> world = World::Load(65);
   PhysicsSession session(*world, 0.002, true);
@@ -181,11 +220,33 @@ TEST(PhysicsSessionTest, ContactTimeConstantLeavesTheRobotsOwnContacts) {
   EXPECT_THROW(session.SetContactTimeConstant(0), std::invalid_argument);
 }
 
+TEST(PickAndPlaceTest, ReleaseTiltTurnsTheApproachTowardStraightDownAndNoFurther) {
+  const Eigen::Vector3d down(0, 0, -1);
+  // A side grasp (horizontal approach): 60 deg down, about a horizontal axis.
+  const Eigen::Vector3d side = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::AngleAxisd t = ReleaseTilt(side, 60);
+  EXPECT_NEAR(t.angle(), 60 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(t.axis().z(), 0, 1e-12);
+  EXPECT_NEAR((t * side).z(), -std::sin(60 * M_PI / 180), 1e-12);
+  // Already 70 deg down: a 60 deg tilt stops at straight down (20 deg).
+  const Eigen::Vector3d steep(std::cos(70 * M_PI / 180), 0, -std::sin(70 * M_PI / 180));
+  const Eigen::AngleAxisd s = ReleaseTilt(steep, 60);
+  EXPECT_NEAR(s.angle(), 20 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(((s * steep) - down).norm(), 0, 1e-9);
+  // A top-down grasp does not turn; neither does a tilt of 0.
+  EXPECT_EQ(ReleaseTilt(down, 60).angle(), 0.0);
+  EXPECT_EQ(ReleaseTilt(side, 0).angle(), 0.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 60.0);
+}
+
 TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   EXPECT_EQ(PickAndPlaceOptions{}.Validate(), "");
   PickAndPlaceOptions o;
   o.execution.contact_timeconst_steps = 1.0;  // below MuJoCo's stable 2 steps
   EXPECT_NE(o.Validate().find("contact_timeconst_steps"), std::string::npos);
+  o = {};
+  o.execution.friction_impratio = 0.5;  // MuJoCo's impratio is >= 1
+  EXPECT_NE(o.Validate().find("friction_impratio"), std::string::npos);
   o = {};
   o.carry_velocity_scale = 0;
   EXPECT_NE(o.Validate().find("carry_velocity_scale"), std::string::npos);
@@ -195,6 +256,9 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   o = {};
   o.release_retreat_m = 0.5;
   EXPECT_NE(o.Validate().find("release_retreat_m"), std::string::npos);
+  o = {};
+  o.release_tilt_deg = 95;
+  EXPECT_NE(o.Validate().find("release_tilt_deg"), std::string::npos);
 }
 
 }  // namespace
