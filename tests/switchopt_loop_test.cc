@@ -5,7 +5,9 @@
 // Expected values are computed by hand from the paper's equations, not with the rules' own functions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 
@@ -41,6 +43,7 @@ class ScriptedSteps : public SwitchOptSteps {
   std::vector<int> starts;           // candidates started on, in order
   std::vector<Trajectory> start_x;   // the trajectory each start got
   std::vector<std::pair<int, int>> refines;  // (global step at the call, max_steps)
+  std::vector<int> refine_targets;           // the target each refinement was asked to restore
   int steps = 0, current = -1, since_start = 0;
 
   // The trajectory "rebuilt" toward candidate c: one waypoint holding c, so a test can see which one a
@@ -77,7 +80,10 @@ class ScriptedSteps : public SwitchOptSteps {
     EXPECT_EQ(from, current);
     switches.push_back({steps, from, to, kind});
   }
-  void RefineBest(int max_steps) override { refines.push_back({steps, max_steps}); }
+  void RefineBest(int best_target, int max_steps) override {
+    refines.push_back({steps, max_steps});
+    refine_targets.push_back(best_target);
+  }
 
   std::vector<int> DecisionSteps() const {
     std::vector<int> out;
@@ -325,6 +331,46 @@ TEST(SwitchOptLoop, RefinesTheBestOnceAfterTheBudget) {
   EXPECT_EQ(steps.steps, 37);
   ASSERT_EQ(steps.refines.size(), 1u);
   EXPECT_EQ(steps.refines[0], std::make_pair(37, 11));  // after the last of the N_it steps
+}
+
+// Algorithm 1 line 21: the refinement restores the best snapshot of the whole run, whose target the loop
+// may have left since. Candidate 0 (merit 1) is left at step 1 for candidate 1, whose merit falls to its
+// lowest, 0.1, at its 10th step (global step 11) and then rises; at step 31 (the first decision point after
+// the cooldown of H = 29) a wrong prediction (M_hat 0.05) moves the loop to candidate 2, which stays at 0.5
+// to the end. The loop ends on candidate 2; the refinement must restore candidate 1.
+TEST(SwitchOptLoop, RefinesTheBestTargetNotTheCurrentOne) {
+  ScriptedSteps steps;
+  steps.merit = [](int c, int k) {
+    if (c == 1) return k == 0 ? 0.9 : 0.1 + 0.001 * std::abs(k - 10);
+    return c == 0 ? 1.0 : 0.5;
+  };
+  steps.m_hat = [](int t) { return t == 1 ? 0.5 : t == 31 ? 0.05 : 10.0; };
+  EXPECT_EQ(RunLoop(steps, Options()), "budget");
+  ASSERT_EQ(steps.switches.size(), 2u);
+  EXPECT_EQ(steps.switches[0].step, 1);
+  EXPECT_EQ(steps.switches[1].step, 31);
+  EXPECT_EQ(steps.current, 2);  // the loop ended away from its best target
+  ASSERT_EQ(steps.refine_targets.size(), 1u);
+  EXPECT_EQ(steps.refine_targets[0], 1) << "refined the loop's current target, not its best";
+
+  // The best reached on the target the loop ends on: that one is refined. Candidate 2 now falls below 0.1.
+  ScriptedSteps ends_best;
+  ends_best.merit = [&](int c, int k) { return c == 2 ? std::max(0.05, 0.5 - 0.01 * k) : steps.merit(c, k); };
+  ends_best.m_hat = steps.m_hat;
+  RunLoop(ends_best, Options());
+  ASSERT_EQ(ends_best.switches.size(), 2u);
+  ASSERT_EQ(ends_best.refine_targets.size(), 1u);
+  EXPECT_EQ(ends_best.refine_targets[0], 2);
+
+  // A start's own merit counts (the recorder keeps the state right after each start): the initial target's
+  // start at 0.01 is never beaten, so it is refined although its steps rise and the loop left it.
+  ScriptedSteps start_best;
+  start_best.merit = [&](int c, int k) { return c == 0 ? (k == 0 ? 0.01 : 1.0) : steps.merit(c, k); };
+  start_best.m_hat = steps.m_hat;
+  RunLoop(start_best, Options());
+  ASSERT_FALSE(start_best.switches.empty());
+  ASSERT_EQ(start_best.refine_targets.size(), 1u);
+  EXPECT_EQ(start_best.refine_targets[0], 0);
 }
 
 }  // namespace

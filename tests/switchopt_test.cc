@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "planner/strategy/switchopt_rules.h"
 #include "planner/trial/trial.h"
@@ -158,24 +159,33 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
 }
 
 // Algorithm 1 line 21: after N_it iterations the SQP continues from the best snapshot of the whole run, on
-// its target, not from where the loop ended. The subject: the first of a few runs whose loop ends on
-// another target than its best (which seeds do moves with the SQP's rounding; exploration makes such runs
-// common).
+// its target, not from where the loop ended. Checked as an invariant on every budget-terminated run of a
+// few seeds (every post-budget iteration, i.e. refinement and path repair, and final_target are on the
+// loop's best target), not on the first seed whose loop ends away from its best: which seeds do that moves
+// with the SQP's rounding (the direct chain kinematics of f7c06b4 left none in seeds 0..31), so requiring
+// one here made a correct change fail. The away-from-best case itself is pinned deterministically by
+// switchopt_loop_test's RefinesTheBestTargetNotTheCurrentOne; the always-exploring runs make it common here.
+// The loop's best is read from the history's step merits (a start's own merit is not a history row; a
+// rebuilt start is never the run's best in practice, and TrialSteps::RefineBest checks the loop's and the
+// recorder's best agree).
 TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
-  for (uint64_t seed = 0; seed < 12; ++seed) {
-    const TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
+  int checked = 0, away = 0;
+  for (uint64_t seed = 0; seed < 8; ++seed) {
+    TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
+    if (seed >= 6) o = AlwaysExplore(Small("switchopt", seed));
     const TrialResult r = RunTrial(*world_, o);
     if (r.termination.rfind("budget", 0) != 0 || static_cast<int>(r.history.size()) <= o.switchopt.n_it) continue;
     const IterationRecord* best = &r.history.front();
     for (int i = 0; i < o.switchopt.n_it; ++i)
       if (r.history[i].merit < best->merit) best = &r.history[i];
-    if (r.history[o.switchopt.n_it - 1].target == best->target) continue;
+    ++checked;
+    if (r.history[o.switchopt.n_it - 1].target != best->target) ++away;
     for (size_t i = o.switchopt.n_it; i < r.history.size(); ++i)
       EXPECT_EQ(r.history[i].target, best->target) << "seed " << seed << " iteration " << r.history[i].iteration;
     EXPECT_EQ(r.final_target, best->target) << "seed " << seed;
-    return;
   }
-  FAIL() << "no run of seeds 0..11 ended its loop away from its best target";
+  ASSERT_GT(checked, 0) << "no run of the seeds ended at the budget with a refinement";
+  std::cout << "[ note ] " << checked << " budget runs checked, " << away << " ended their loop away from the best target\n";
 }
 
 // The solve summary accounts for every SQP step of a trial and survives result.json.

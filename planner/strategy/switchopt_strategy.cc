@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "sim/seeded_stream.h"
 #include "planner/strategy/switchopt_rules.h"
@@ -32,7 +34,7 @@ class SwitchOptRun {
         break;
       }
     }
-    steps_.RefineBest(o_.refine_max_steps);  // line 21
+    steps_.RefineBest(best_target_, o_.refine_max_steps);  // line 21: the best target, not current_
     return termination;
   }
 
@@ -46,6 +48,7 @@ class SwitchOptRun {
 
   void StartOn(int candidate, const Trajectory& x) {
     merits_ = {steps_.StartOn(candidate, x)};
+    ConsiderBest(merits_.back());
     converged_ = false;
     learn_cold_slope_ = true;
   }
@@ -53,12 +56,22 @@ class SwitchOptRun {
   void Step() {
     const StepResult r = steps_.Step();
     merits_.push_back(r.merit);
+    ConsiderBest(r.merit);
     converged_ = r.converged;
     // b_cold: the log-slope of the first w_slope steps after a (re)start, i.e. how a fresh target's merit
     // actually falls. Before the first such measurement it is b_cold_initial.
     if (learn_cold_slope_ && static_cast<int>(merits_.size()) > o_.w_slope) {
       b_cold_ = std::min(0.0, LogMeritSlope(merits_, o_.w_slope + 1));
       learn_cold_slope_ = false;
+    }
+  }
+
+  // The lowest merit of the whole run and the target it was reached on (strictly lower replaces, as the
+  // trial's recorder keeps its best snapshot).
+  void ConsiderBest(double merit) {
+    if (best_target_ < 0 || merit < best_merit_) {
+      best_merit_ = merit;
+      best_target_ = current_;
     }
   }
 
@@ -110,6 +123,8 @@ class SwitchOptRun {
   double b_cold_;
   int current_ = -1;
   int cooldown_ = 0;
+  int best_target_ = -1;        // see ConsiderBest
+  double best_merit_ = 0;
   std::vector<double> merits_;  // since the last (re)start
   bool converged_ = false;      // the last step's SQP convergence
   bool learn_cold_slope_ = true;
@@ -162,8 +177,12 @@ class TrialSteps : public SwitchOptSteps {
     ctx_.recorder.OnSwitch(Index(from), Index(to), kind);
   }
 
-  void RefineBest(int max_steps) override {
+  void RefineBest(int best_target, int max_steps) override {
     const Snapshot best = ctx_.recorder.best();
+    // The recorder saw the same merits as the loop (StartOn's and every Step's), so both name one target.
+    if (best.target.index != Index(best_target))
+      throw std::logic_error("SwitchOpt: the recorder's best snapshot is on grasp " + std::to_string(best.target.index) +
+                             ", the loop's best target is grasp " + std::to_string(Index(best_target)));
     ctx_.solver.Init(best.target, best.x);
     ctx_.solver.SolveUntilStagnation([&](const StepResult& r) { ctx_.recorder.OnStep(r, ctx_.solver); }, max_steps);
   }

@@ -37,7 +37,9 @@ class SwitchOptSteps {
   // A switch from candidate `from` to `to`; kind "decision" or "exploration". Called before StartOn(to).
   virtual void OnSwitch(int from, int to, const std::string& kind) = 0;
   // Line 21: restore the best snapshot of the whole run and refine it, at most max_steps SQP steps.
-  virtual void RefineBest(int max_steps) = 0;
+  // `best_target` is the loop's account of that snapshot's candidate: the one on which the lowest merit
+  // StartOn or Step returned was reached (the first such, on ties), which need not be the current one.
+  virtual void RefineBest(int best_target, int max_steps) = 0;
 };
 
 // Algorithm 1 from `initial` (seeded with x0) with options.switchopt (as options.method's ablation
