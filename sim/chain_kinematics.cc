@@ -1,39 +1,85 @@
 #include "sim/chain_kinematics.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace switchopt {
+namespace {
 
-ChainKinematics::ChainKinematics(const World& world)
-    : model_(world.grasp_chain_model()), data_(mj_makeData(model_)) {
-  site_ = mj_name2id(model_, mjOBJ_SITE, world.grasp_frame().c_str());
-  if (site_ < 0) throw std::runtime_error("grasp chain model has no frame " + world.grasp_frame());
+Eigen::Quaterniond Quat(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized(); }
+
+}  // namespace
+
+ChainKinematics::ChainKinematics(const World& world) {
+  const mjModel* m = world.grasp_chain_model();
+  const int site = mj_name2id(m, mjOBJ_SITE, world.grasp_frame().c_str());
+  if (site < 0) throw std::runtime_error("grasp chain model has no frame " + world.grasp_frame());
+  std::vector<int> bodies;  // tip first
+  for (int b = m->site_bodyid[site]; b > 0; b = m->body_parentid[b]) bodies.push_back(b);
+  std::reverse(bodies.begin(), bodies.end());
   const auto& names = world.group().joint_names;
-  for (int i = 0; i < kDof; ++i) {
-    const int j = mj_name2id(model_, mjOBJ_JOINT, names[i].c_str());
-    qpos_[i] = j < 0 ? -1 : model_->jnt_qposadr[j];
-    dof_[i] = j < 0 ? -1 : model_->jnt_dofadr[j];
+  for (int b : bodies) {
+    Link link{Eigen::Vector3d(m->body_pos + 3 * b), Quat(m->body_quat + 4 * b), -1};
+    if (m->body_jntnum[b] > 1) throw std::runtime_error("grasp chain: body with more than one joint");
+    if (m->body_jntnum[b] == 1) {
+      const int j = m->body_jntadr[b];
+      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+        throw std::runtime_error("grasp chain: joint neither hinge nor slide");
+      Joint joint;
+      joint.hinge = m->jnt_type[j] == mjJNT_HINGE;
+      joint.axis = Eigen::Vector3d(m->jnt_axis + 3 * j).normalized();
+      joint.anchor = Eigen::Vector3d(m->jnt_pos + 3 * j);
+      joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
+      const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+      for (int i = 0; i < kDof && name; ++i)
+        if (names[i] == name) joint.planning = i;
+      link.joint = static_cast<int>(joints_.size());
+      joints_.push_back(joint);
+    }
+    links_.push_back(link);
   }
-  jacp_.resize(3 * model_->nv);
-  jacr_.resize(3 * model_->nv);
+  site_pos_ = Eigen::Vector3d(m->site_pos + 3 * site);
+  site_quat_ = Quat(m->site_quat + 4 * site);
   SetConfiguration(world.start_configuration());
 }
 
 void ChainKinematics::SetConfiguration(const JointVector& q) {
-  for (int i = 0; i < kDof; ++i)
-    if (qpos_[i] >= 0) data_->qpos[qpos_[i]] = q[i];
-  mj_kinematics(model_, data_.get());
-  com_valid_ = false;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
+  for (const Link& link : links_) {
+    p += r * link.pos;
+    r = r * link.quat;
+    if (link.joint < 0) continue;
+    Joint& j = joints_[link.joint];
+    const double value = (j.planning >= 0 ? q[j.planning] : j.qpos0) - j.qpos0;
+    j.axis_world = r * j.axis;
+    j.anchor_world = p + r * j.anchor;
+    if (j.hinge) {  // the body turns about the axis through its anchor
+      r = r * Eigen::Quaterniond(Eigen::AngleAxisd(value, j.axis));
+      p = j.anchor_world - r * j.anchor;
+    } else {
+      p += value * j.axis_world;
+      j.anchor_world = p + r * j.anchor;
+    }
+  }
+  frame_.position = p + r * site_pos_;
+  frame_.rotation = (r * site_quat_).normalized();
 }
 
-Pose ChainKinematics::FramePose() const { return SitePose(data_.get(), site_); }
+Pose ChainKinematics::FramePose() const { return frame_; }
 
 FrameJacobian ChainKinematics::Jacobian() const {
-  if (!com_valid_) {
-    mj_comPos(model_, data_.get());  // cdof and subtree_com: needed by mj_jac
-    com_valid_ = true;
+  FrameJacobian J = FrameJacobian::Zero();
+  for (const Joint& j : joints_) {
+    if (j.planning < 0) continue;
+    if (j.hinge) {
+      J.col(j.planning).head<3>() = j.axis_world.cross(frame_.position - j.anchor_world);
+      J.col(j.planning).tail<3>() = j.axis_world;
+    } else {
+      J.col(j.planning).head<3>() = j.axis_world;
+    }
   }
-  return PlanningSiteJacobian(model_, data_.get(), site_, dof_, &jacp_, &jacr_);
+  return J;
 }
 
 }  // namespace switchopt

@@ -1,13 +1,18 @@
-// ChainKinematics: pose and Jacobian of the planning group's grasping frame (World::grasp_frame) through a MuJoCo model of only
-// the links from the robot's root to that frame (World::grasp_chain_model, BuildFrameChainMjcf): the
-// World's joints and origins without the other arm, the head, any geom or the scene. Results agree with
-// Kinematics on the full model to rounding (tested), at a fraction of mj_kinematics' cost (~12 of 44
-// bodies): what IK iterates on. Collision checks still need the full model (Kinematics).
+// ChainKinematics: pose and Jacobian of the planning group's grasping frame (World::grasp_frame) along the
+// serial chain of links from the robot's root to that frame (World::grasp_chain_model, BuildFrameChainMjcf:
+// the World's joints and origins without the other arm, the head, any geom or the scene). The chain is
+// read once from that MuJoCo model; each configuration is then a product of the links' fixed transforms
+// and the joints' rotations and translations (MuJoCo's convention: hinge angle and slide travel measured
+// from qpos0), without mj_kinematics' general per-body work. Results agree with Kinematics on the full
+// model to rounding (tested): what IK iterates on. Collision checks still need the full model (Kinematics).
 //
-// Owns one mjData: one per thread. World frame (== base_footprint); Jacobian layout as FrameJacobian.
+// Not thread-safe (scratch per instance): one per thread. World frame (== base_footprint); Jacobian
+// layout as FrameJacobian.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 #include "sim/kinematics.h"
 
@@ -15,6 +20,7 @@ namespace switchopt {
 
 class ChainKinematics {
  public:
+  // Throws std::runtime_error if the chain model lacks the frame or has a joint other than hinge or slide.
   explicit ChainKinematics(const World& world);
 
   // Planning-group configuration; joints off the chain (the fingers) are ignored.
@@ -23,12 +29,23 @@ class ChainKinematics {
   FrameJacobian Jacobian() const;  // columns of joints off the chain are zero
 
  private:
-  const mjModel* model_;
-  MjDataPtr data_;
-  int site_ = -1;
-  std::array<int, kDof> qpos_{}, dof_{};  // per planning joint; -1 when off the chain
-  mutable bool com_valid_ = false;
-  mutable std::vector<double> jacp_, jacr_;
+  struct Link {  // one body of the chain, root first
+    Eigen::Vector3d pos;       // origin in the parent body's frame (m)
+    Eigen::Quaterniond quat;   // orientation in the parent body's frame
+    int joint = -1;            // index into joints_, or -1 for a rigid link
+  };
+  struct Joint {
+    bool hinge = true;             // else slide
+    Eigen::Vector3d axis, anchor;  // in the body's frame (anchor: jnt_pos, m)
+    int planning = -1;             // planning-group index, or -1: held at qpos0
+    double qpos0 = 0;              // MuJoCo's reference value
+    Eigen::Vector3d axis_world = Eigen::Vector3d::Zero(), anchor_world = Eigen::Vector3d::Zero();  // at q
+  };
+  std::vector<Link> links_;
+  std::vector<Joint> joints_;
+  Eigen::Vector3d site_pos_;      // the frame in the last link's frame
+  Eigen::Quaterniond site_quat_;
+  Pose frame_;                    // at the last configuration
 };
 
 }  // namespace switchopt

@@ -70,7 +70,7 @@ class PoseIk {
 
  private:
   PoseIkOptions options_;
-  ChainKinematics chain_;  // grasp-frame chain only: same numbers as Kinematics, ~4x cheaper
+  ChainKinematics chain_;  // grasp-frame chain only: same numbers as Kinematics to rounding, far cheaper
   JointVector lower_, upper_;
 };
 
