@@ -164,10 +164,11 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
 // loop's best target), not on the first seed whose loop ends away from its best: which seeds do that moves
 // with the SQP's rounding (the direct chain kinematics of f7c06b4 left none in seeds 0..31), so requiring
 // one here made a correct change fail. The away-from-best case itself is pinned deterministically by
-// switchopt_loop_test's RefinesTheBestTargetNotTheCurrentOne; the always-exploring runs make it common here.
-// The loop's best is read from the history's step merits (a start's own merit is not a history row; a
-// rebuilt start is never the run's best in practice, and TrialSteps::RefineBest checks the loop's and the
-// recorder's best agree).
+// switchopt_loop_test's RefinesTheBestTargetNotTheCurrentOne (seeds 6 and 7 explore at every decision point,
+// so they switch twice; before f7c06b4 three of these runs ended away from their best, with it none).
+// The loop's best is read from the history's step merits: a start's own merit is not a history row, so a
+// run whose best state is a rebuilt start (none of these) would be misread here; TrialSteps::RefineBest
+// itself throws if the loop's best target and the recorder's best snapshot ever disagree.
 TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
   int checked = 0, away = 0;
   for (uint64_t seed = 0; seed < 8; ++seed) {
