@@ -167,7 +167,7 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
 // switchopt_loop_test's RefinesTheBestTargetNotTheCurrentOne (seeds 6 and 7 explore at every decision point,
 // so they switch twice; before f7c06b4 three of these runs ended away from their best, with it none).
 // The loop's best is read from the history's step merits: a start's own merit is not a history row, so a
-// run whose best state is a rebuilt start (none of these) would be misread here; TrialSteps::RefineBest
+// run whose best state is a rebuilt start would be misread here; TrialSteps::RefineBest
 // itself throws if the loop's best target and the recorder's best snapshot ever disagree.
 TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
   int checked = 0, away = 0;
