@@ -30,6 +30,7 @@ BodyPairGroups::BodyPairGroups(const mjModel* m, const std::vector<QueryPair>& p
       r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * g) - c).norm() + m->geom_rbound[g]);
     local_center_[body] = c;
     radius_[body] = r + kRoundingSlackM;
+    bodies_.push_back(body);
   }
   std::map<std::pair<int, int>, int> group_of;
   for (int i = 0; i < static_cast<int>(pairs.size()); ++i) {
@@ -37,8 +38,20 @@ BodyPairGroups::BodyPairGroups(const mjModel* m, const std::vector<QueryPair>& p
     auto [it, added] = group_of.emplace(std::make_pair(ba, bb), static_cast<int>(groups_.size()));
     if (added) groups_.push_back(BodyPairGroup{ba, bb, false, {}});
     BodyPairGroup& g = groups_[it->second];
-    g.pair_index.push_back(i);
-    if (m->geom_rbound[pairs[i].geom_a] <= 0.0 || m->geom_rbound[pairs[i].geom_b] <= 0.0) g.always = true;
+    const int gb = pairs[i].geom_b;
+    auto sub = std::find_if(g.by_geom_b.begin(), g.by_geom_b.end(), [&](const GeomBGroup& s) { return s.geom_b == gb; });
+    if (sub == g.by_geom_b.end()) {
+      // The body test stands in for the query's own solid test only where the query makes it (b a box or
+      // cylinder with a bounding sphere, a with one: collision_query.cc's MayBeWithin).
+      const int type = m->geom_type[gb];
+      const bool solid = (type == mjGEOM_BOX || type == mjGEOM_CYLINDER) && m->geom_rbound[gb] > 0.0;
+      sub = g.by_geom_b.insert(g.by_geom_b.end(), GeomBGroup{gb, solid, {}});
+    }
+    sub->pair_index.push_back(i);
+    if (m->geom_rbound[pairs[i].geom_a] <= 0.0 || m->geom_rbound[gb] <= 0.0) {
+      g.always = true;
+      sub->solid_test = false;
+    }
   }
 }
 

@@ -11,6 +11,14 @@
 // of a body pair this test rejects. Radii carry a 1 um slack against rounding, so the test only ever lets
 // more pairs through, never fewer. Geoms without a bounding sphere (planes, rbound 0) make their group
 // always pass, as the geom test does.
+//
+// Within a passing group, the pairs with the same box or cylinder geom b (the table top against every
+// geom of an arm link) share a second test: the signed distance of A's sphere center to b, minus R_A. The
+// signed distance to a convex solid is 1-Lipschitz, so for each geom a of A it is at least
+// dist(g_a, b) - (R_A - r_a); when the body test exceeds the margin, so does dist(g_a, b) - r_a, the
+// collision query's own box/cylinder test for (a, b), and the query would reject every one of those pairs.
+//
+// The body centers are computed once per call (a group used to compute both of its centers).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -18,14 +26,22 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/primitive_distance.h"
 #include "sim/query_pairs.h"
 
 namespace switchopt {
 
+// The pairs of one body pair with the same geom b.
+struct GeomBGroup {
+  int geom_b = -1;
+  bool solid_test = false;      // geom b is a box or cylinder: the body-sphere-to-solid test applies
+  std::vector<int> pair_index;  // into the pair list, ascending
+};
+
 struct BodyPairGroup {
   int body_a = -1, body_b = -1;
   bool always = false;          // a plane among its geoms: no sphere test
-  std::vector<int> pair_index;  // into the pair list, ascending
+  std::vector<GeomBGroup> by_geom_b;
 };
 
 class BodyPairGroups {
@@ -33,9 +49,10 @@ class BodyPairGroups {
   BodyPairGroups(const mjModel* m, const std::vector<QueryPair>& pairs);
 
   // Calls visit(pair_index) for every listed pair whose body pair can be within `margin` (m) at the
-  // kinematics of d (mj_kinematics current), group by group (not in pair order).
-  template <typename Visit>
-  void ForEachCandidate(const mjData* d, double margin, Visit&& visit) const;
+  // kinematics of d (mj_kinematics current), group by group (not in pair order). solid_of(g) returns
+  // the ConvexSolid (sim/geom_solid.h) of box or cylinder geom g at d.
+  template <typename SolidOf, typename Visit>
+  void ForEachCandidate(const mjData* d, double margin, SolidOf&& solid_of, Visit&& visit) const;
 
   int num_groups() const { return static_cast<int>(groups_.size()); }
 
@@ -45,6 +62,7 @@ class BodyPairGroups {
   std::vector<BodyPairGroup> groups_;
   std::vector<Eigen::Vector3d> local_center_;  // per body, body frame (m)
   std::vector<double> radius_;                 // per body (m), 0 where no listed geom
+  std::vector<int> bodies_;                    // the bodies with listed geoms
 };
 
 inline Eigen::Vector3d BodyPairGroups::Center(const mjData* d, int body) const {
@@ -53,14 +71,21 @@ inline Eigen::Vector3d BodyPairGroups::Center(const mjData* d, int body) const {
   return x + R * local_center_[body];
 }
 
-template <typename Visit>
-void BodyPairGroups::ForEachCandidate(const mjData* d, double margin, Visit&& visit) const {
+template <typename SolidOf, typename Visit>
+void BodyPairGroups::ForEachCandidate(const mjData* d, double margin, SolidOf&& solid_of, Visit&& visit) const {
+  thread_local std::vector<Eigen::Vector3d> center;  // per body, world frame, at d
+  if (center.size() < radius_.size()) center.resize(radius_.size());
+  for (int body : bodies_) center[body] = Center(d, body);
   for (const BodyPairGroup& g : groups_) {
     if (!g.always) {
       const double reach = radius_[g.body_a] + radius_[g.body_b] + margin;
-      if ((Center(d, g.body_a) - Center(d, g.body_b)).squaredNorm() > reach * reach) continue;
+      if ((center[g.body_a] - center[g.body_b]).squaredNorm() > reach * reach) continue;
     }
-    for (int i : g.pair_index) visit(i);
+    for (const GeomBGroup& gb : g.by_geom_b) {
+      if (gb.solid_test && PointSignedDistance(solid_of(gb.geom_b), center[g.body_a]) - radius_[g.body_a] > margin)
+        continue;
+      for (int i : gb.pair_index) visit(i);
+    }
   }
 }
 

@@ -75,7 +75,8 @@ bool MayReachPlane(const mjModel* m, const mjData* d, int plane, int other, doub
 // bounding radius (the table top's bounding sphere alone reaches every link near the table). Planes have
 // no bounding sphere (rbound 0): a plane pair passes when the other geom's sphere reaches the plane (the
 // floor under every robot geom was ~50 narrowphase calls per query here, none within the query distance).
-bool MayBeWithin(const mjModel* m, const mjData* d, int a, int b, double margin) {
+template <typename SolidOf>
+bool MayBeWithin(const mjModel* m, const mjData* d, int a, int b, double margin, SolidOf&& solid_of) {
   const double ra = m->geom_rbound[a], rb = m->geom_rbound[b];
   if (m->geom_type[b] == mjGEOM_PLANE && ra > 0.0) return MayReachPlane(m, d, b, a, margin);
   if (m->geom_type[a] == mjGEOM_PLANE && rb > 0.0) return MayReachPlane(m, d, a, b, margin);
@@ -83,8 +84,8 @@ bool MayBeWithin(const mjModel* m, const mjData* d, int a, int b, double margin)
   const Eigen::Map<const Eigen::Vector3d> ca(d->geom_xpos + 3 * a), cb(d->geom_xpos + 3 * b);
   const double reach = ra + rb + margin;
   if ((ca - cb).squaredNorm() > reach * reach) return false;
-  if (IsBoxOrCylinder(m->geom_type[b])) return PointSignedDistance(GeomSolid(m, d, b), ca) - ra <= margin;
-  if (IsBoxOrCylinder(m->geom_type[a])) return PointSignedDistance(GeomSolid(m, d, a), cb) - rb <= margin;
+  if (IsBoxOrCylinder(m->geom_type[b])) return PointSignedDistance(solid_of(b), ca) - ra <= margin;
+  if (IsBoxOrCylinder(m->geom_type[a])) return PointSignedDistance(solid_of(a), cb) - rb <= margin;
   return true;
 }
 
@@ -159,10 +160,26 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
   // the one a scan of every listed pair gives. ~10 pairs are found per query: an insertion sort.
   thread_local std::vector<int> order;  // list index of each pair in *out
   order.clear();
+  // Each box or cylinder geom's solid once per query (it used to be built once per pair it is in).
+  thread_local std::vector<ConvexSolid> solid;
+  thread_local std::vector<unsigned long long> solid_stamp;  // == stamp: solid[g] is of this query
+  thread_local unsigned long long stamp = 0;
+  ++stamp;
+  if (solid.size() < static_cast<size_t>(m->ngeom)) {
+    solid.resize(m->ngeom);
+    solid_stamp.resize(m->ngeom, 0);
+  }
+  auto solid_of = [&](int g) -> const ConvexSolid& {
+    if (solid_stamp[g] != stamp) {
+      solid[g] = GeomSolid(m, d, g);
+      solid_stamp[g] = stamp;
+    }
+    return solid[g];
+  };
   ContactPair p;
-  groups_.ForEachCandidate(d, margin, [&](int i) {
+  groups_.ForEachCandidate(d, margin, solid_of, [&](int i) {
     const QueryPair& q = pairs_[i];
-    if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin) || !PairContact(d, q, margin, &p)) return;
+    if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin, solid_of) || !PairContact(d, q, margin, &p)) return;
     size_t k = out->size();
     out->push_back(p);
     order.push_back(i);
