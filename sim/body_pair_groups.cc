@@ -45,12 +45,14 @@ BodyPairGroups::BodyPairGroups(const mjModel* m, const std::vector<QueryPair>& p
       // cylinder with a bounding sphere, a with one: collision_query.cc's MayBeWithin).
       const int type = m->geom_type[gb];
       const bool solid = (type == mjGEOM_BOX || type == mjGEOM_CYLINDER) && m->geom_rbound[gb] > 0.0;
-      sub = g.by_geom_b.insert(g.by_geom_b.end(), GeomBGroup{gb, solid, {}});
+      sub = g.by_geom_b.insert(g.by_geom_b.end(), GeomBGroup{gb, m->geom_rbound[gb] > 0.0,
+                                                             radius_[ba] + m->geom_rbound[gb], solid, {}});
     }
     sub->pair_index.push_back(i);
     if (m->geom_rbound[pairs[i].geom_a] <= 0.0 || m->geom_rbound[gb] <= 0.0) {
       g.always = true;
       sub->solid_test = false;
+      sub->sphere_test = false;
     }
   }
 }

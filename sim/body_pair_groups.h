@@ -18,6 +18,10 @@
 // dist(g_a, b) - (R_A - r_a); when the body test exceeds the margin, so does dist(g_a, b) - r_a, the
 // collision query's own box/cylinder test for (a, b), and the query would reject every one of those pairs.
 //
+// Before that, the same pairs share a sphere test: |c_A - g_b| > R_A + r_b + margin implies, for each geom
+// a of A, |g_a - g_b| > r_a + r_b + margin, the query's own sphere test (the body test's proof with B's
+// sphere replaced by b's).
+//
 // The body centers are computed once per call (a group used to compute both of its centers).
 #pragma once
 
@@ -34,6 +38,8 @@ namespace switchopt {
 // The pairs of one body pair with the same geom b.
 struct GeomBGroup {
   int geom_b = -1;
+  bool sphere_test = false;     // a and b geoms all have bounding spheres: the body-sphere-to-b-sphere test applies
+  double reach = 0.0;           // R_A + r_b (m), the margin added per call
   bool solid_test = false;      // geom b is a box or cylinder: the body-sphere-to-solid test applies
   std::vector<int> pair_index;  // into the pair list, ascending
 };
@@ -82,6 +88,11 @@ void BodyPairGroups::ForEachCandidate(const mjData* d, double margin, SolidOf&& 
       if ((center[g.body_a] - center[g.body_b]).squaredNorm() > reach * reach) continue;
     }
     for (const GeomBGroup& gb : g.by_geom_b) {
+      if (gb.sphere_test) {
+        const double reach = gb.reach + margin;
+        const Eigen::Map<const Eigen::Vector3d> xb(d->geom_xpos + 3 * gb.geom_b);
+        if ((center[g.body_a] - xb).squaredNorm() > reach * reach) continue;
+      }
       if (gb.solid_test && PointSignedDistance(solid_of(gb.geom_b), center[g.body_a]) - radius_[g.body_a] > margin)
         continue;
       for (int i : gb.pair_index) visit(i);
