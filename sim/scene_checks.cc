@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "models/input_error.h"
 #include "models/input_file.h"
+#include "sim/box_overlap.h"
+#include "sim/geom_solid.h"
 #include "sim/xml_scan.h"
 
 namespace switchopt {
@@ -224,8 +227,13 @@ void CheckSceneContacts(const mjModel* physics, const std::vector<bool>& is_robo
   mj_collision(physics, d);
   const mjContact* deepest = nullptr;  // the deepest offending contact: the one that says how wrong the scene is
   int body_a = 0, body_b = 0;
-  for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
+  std::vector<mjContact> contacts(d->contact, d->contact + d->ncon);
+  for (mjContact& con : contacts) {
+    // MuJoCo 2.2.2's box-box depth is wrong for rotated boxes: such pairs get the exact one.
+    if (physics->geom_type[con.geom1] == mjGEOM_BOX && physics->geom_type[con.geom2] == mjGEOM_BOX)
+      con.dist = -BoxPenetrationDepth(GeomSolid(physics, d, con.geom1), GeomSolid(physics, d, con.geom2));
+  }
+  for (const mjContact& con : contacts) {
     if (is_robot_geom[con.geom1] || is_robot_geom[con.geom2] || !(con.dist < -kMaxInterpenetrationM)) continue;
     const int a = TopLevel(physics, physics->geom_bodyid[con.geom1]), b = TopLevel(physics, physics->geom_bodyid[con.geom2]);
     const auto is_object = [&](int body) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "models/pose_math.h"
+#include "sim/box_overlap.h"
 #include "sim/geom_solid.h"
 #include "sim/line_interval.h"
 #include "sim/primitive_distance.h"
@@ -382,6 +383,34 @@ TEST(PrimitiveDistanceTest, RandomCapsuleContactsMatchDenseSampling) {
       EXPECT_NEAR(c.normal.norm(), 1.0, 1e-12);
       EXPECT_NEAR(c.normal.dot(c.point_solid - c.point_capsule), c.distance_m, 1e-9) << Name(type) << " trial " << trial;
     }
+}
+
+// Box penetration depth (the scene check's, where MuJoCo 2.2.2's box-box depth is wrong): a flat sugar box
+// at yaw 126 deg resting on a table top touches it (depth 0, MuJoCo said 642 mm), sunk 5 mm it is 5 mm deep,
+// a box tilted 30 deg whose lowest corner is 3 mm below the top is 3 mm deep, boxes apart are not, and the
+// depth is symmetric.
+TEST(PrimitiveDistanceTest, BoxPenetrationDepthIsTheSmallestSeparatingTranslation) {
+  ConvexSolid table = Box({0.4, 0.6, 0.02});
+  table.center = {0.7, 0.0, 0.73};  // top at 0.75
+  ConvexSolid sugar = Box({0.088, 0.046, 0.0225});
+  sugar.R = Eigen::AngleAxisd(126.368 * kPi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  sugar.center = {0.675, 0.0857, 0.7725};
+  EXPECT_NEAR(BoxPenetrationDepth(table, sugar), 0.0, 1e-12);
+  sugar.center.z() -= 0.005;
+  EXPECT_NEAR(BoxPenetrationDepth(table, sugar), 0.005, 1e-12);
+  EXPECT_NEAR(BoxPenetrationDepth(sugar, table), 0.005, 1e-12);
+
+  ConvexSolid tilted = Box({0.05, 0.03, 0.02});
+  tilted.R = Eigen::AngleAxisd(30.0 * kPi / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const double below_centre = 0.03 * std::sin(30.0 * kPi / 180.0) + 0.02 * std::cos(30.0 * kPi / 180.0);
+  tilted.center = {0.7, 0.1, 0.75 + below_centre - 0.003};
+  EXPECT_NEAR(BoxPenetrationDepth(table, tilted), 0.003, 1e-12);
+
+  tilted.center.z() += 0.01;
+  EXPECT_LT(BoxPenetrationDepth(table, tilted), 0.0);
+  ConvexSolid sphere;
+  sphere.type = ConvexSolid::Type::kSphere;
+  EXPECT_THROW(BoxPenetrationDepth(table, sphere), std::invalid_argument);
 }
 
 TEST(PrimitiveDistanceTest, SphereIsACapsuleWithoutLength) {
