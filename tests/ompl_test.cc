@@ -175,7 +175,14 @@ class OmplTrialTest : public ::testing::Test {
     o.grasps = 30;
     o.threads = 1;
     o.ompl.goal_set_time_s = o.ompl.candidate_time_s = o.ompl.total_time_s = 30;  // never the limit here
-    o.ompl.optimal_time_s = 0.5;  // ABIT* uses all of it
+    // ABIT* uses all of its budget, and what it finds within it depends on the machine's speed: the
+    // sanitizer build runs the validity checks ~20x slower, where 0.5 s once ended without an exact
+    // solution (CI, 2026-12-17), so it gets 4 s there.
+#ifdef SWITCHOPT_SANITIZER_BUILD
+    o.ompl.optimal_time_s = 4.0;
+#else
+    o.ompl.optimal_time_s = 0.5;
+#endif
     o.ompl.simplify_time_s = 10;
     return o;
   }
