@@ -1,8 +1,8 @@
 include(GoogleTest)
 
 # The sanitizer build (SWITCHOPT_SANITIZE) tells the tests so: tests against a dense sampled reference draw
-# fewer random cases there (tests/primitive_distance_test.cc says why), and a time-budgeted planner gets a
-# larger budget (tests/ompl_test.cc).
+# fewer random cases there (tests/primitive_distance_test.cc says why), and the time-budgeted ABIT*'s answer is not
+# judged there (tests/ompl_test.cc).
 if(SWITCHOPT_SANITIZE)
   add_compile_definitions(SWITCHOPT_SANITIZER_BUILD=1)
 endif()
