@@ -169,9 +169,19 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
 // The loop's best is read from the history's step merits: a start's own merit is not a history row, so a
 // run whose best state is a rebuilt start would be misread here; TrialSteps::RefineBest
 // itself throws if the loop's best target and the recorder's best snapshot ever disagree.
+//
+// The sanitizer build runs three of the eight seeds (one of each kind: no exploration, exploration, always
+// exploring): each seed runs the same code, where memory errors would show, at ~20x the Release time, and
+// this test was the largest share of that pass.
+#ifdef SWITCHOPT_SANITIZER_BUILD
+constexpr uint64_t kRefinementSeeds[] = {0, 1, 6};
+#else
+constexpr uint64_t kRefinementSeeds[] = {0, 1, 2, 3, 4, 5, 6, 7};
+#endif
+
 TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
   int checked = 0, away = 0;
-  for (uint64_t seed = 0; seed < 8; ++seed) {
+  for (uint64_t seed : kRefinementSeeds) {
     TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
     if (seed >= 6) o = AlwaysExplore(Small("switchopt", seed));
     const TrialResult r = RunTrial(*world_, o);
@@ -180,6 +190,7 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
     for (int i = 0; i < o.switchopt.n_it; ++i)
       if (r.history[i].merit < best->merit) best = &r.history[i];
     ++checked;
+    std::cout << "[ note ] seed " << seed << " ended at the budget\n";
     if (r.history[o.switchopt.n_it - 1].target != best->target) ++away;
     for (size_t i = o.switchopt.n_it; i < r.history.size(); ++i)
       EXPECT_EQ(r.history[i].target, best->target) << "seed " << seed << " iteration " << r.history[i].iteration;
