@@ -135,6 +135,33 @@ TEST_F(SqpSolverTest, WarmLmRadiusFromOneNeedsFewerStepsThanCeresDefaultStart) {
   EXPECT_EQ(n.termination, "converged") << n.message;
 }
 
+// The Ceres work counters add up per solve, and the line-search cap reaches Ceres: on the post's steps the
+// projected line search runs out at the default cap (most of a solve's residual evaluations); capped at 3,
+// no search makes more than 3 contractions per LM iteration; at 0 there is no line search at all.
+TEST_F(SqpSolverTest, LineSearchCapBoundsCeresContractionsAndEvaluations) {
+  auto solve = [&](int cap) {
+    SqpOptions o = sqp_;
+    o.subproblem_line_search_iterations = cap;
+    SqpSolver solver(*world_, problem_, o, "");
+    solver.Init(target_, seed_);
+    return solver.SolveUntilStagnation().statistics;
+  };
+  const SqpStatistics full = solve(20), capped = solve(3), none = solve(0);
+  for (const SqpStatistics* s : {&full, &capped, &none}) {
+    EXPECT_GT(s->subproblem_solves, 0);
+    EXPECT_LE(s->lm_iterations, s->subproblem_solves * sqp_.subproblem_iterations);
+    EXPECT_LE(s->lm_rejected, s->lm_iterations);
+    // One evaluation per LM candidate, one more per line-search trial beyond the candidate's own.
+    EXPECT_GE(s->residual_evaluations, s->lm_iterations);
+    EXPECT_GE(s->jacobian_evaluations, s->subproblem_solves);  // the start of every solve
+  }
+  EXPECT_GT(full.line_search_steps, 3 * full.lm_iterations) << "searches should run out at the default cap";
+  EXPECT_GT(capped.line_search_steps, 0);
+  EXPECT_LE(capped.line_search_steps, 3 * capped.lm_iterations);
+  EXPECT_EQ(none.line_search_steps, 0);
+  EXPECT_LT(capped.residual_evaluations / double(capped.lm_iterations), full.residual_evaluations / double(full.lm_iterations));
+}
+
 // The path check reports, per colliding segment, the first colliding sample and the deepest one (what
 // path repair constrains): the seed sweeps the arm through the post.
 TEST_F(SqpSolverTest, PathCheckReportsFirstAndDeepestCollisionOfEachSegment) {
@@ -238,6 +265,13 @@ TEST(SqpOptions, ValidateRejectsNonsense) {
   EXPECT_NE(o.Validate(), "");
   o.subproblem_function_tolerance = -1e-3;
   EXPECT_NE(o.Validate(), "");
+  o = SqpOptions{};
+  o.subproblem_line_search_iterations = -1;
+  EXPECT_NE(o.Validate(), "");
+  o.subproblem_line_search_iterations = 101;
+  EXPECT_NE(o.Validate(), "");
+  o.subproblem_line_search_iterations = 0;
+  EXPECT_EQ(o.Validate(), "");
   ProblemOptions p;
   EXPECT_EQ(p.Validate(), "");
   p.num_waypoints = 2;

@@ -35,6 +35,7 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   opts.gradient_tolerance = 1e-12;
   opts.parameter_tolerance = 1e-10;
   LineSearchType(o.subproblem_line_search, &opts.line_search_interpolation_type);  // validated before
+  opts.max_num_line_search_step_size_iterations = o.subproblem_line_search_iterations;
   return opts;
 }
 
@@ -52,6 +53,19 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
+}
+
+// Adds one Ceres solve's iterations, evaluations and time splits to `s`.
+void CountCeresWork(const ceres::Solver::Summary& summary, SqpStatistics* s) {
+  // Ceres counts its iteration 0 (the start) as a successful step.
+  s->lm_iterations += std::max(0, summary.num_successful_steps - 1) + summary.num_unsuccessful_steps;
+  s->lm_rejected += summary.num_unsuccessful_steps;
+  s->residual_evaluations += summary.num_residual_evaluations;
+  s->jacobian_evaluations += summary.num_jacobian_evaluations;
+  s->line_search_steps += summary.num_line_search_steps;
+  s->linear_solver_ms += 1e3 * summary.linear_solver_time_in_seconds;
+  s->residual_eval_ms += 1e3 * summary.residual_evaluation_time_in_seconds;
+  s->jacobian_eval_ms += 1e3 * summary.jacobian_evaluation_time_in_seconds;
 }
 
 }  // namespace
@@ -74,6 +88,8 @@ std::string SqpOptions::Validate() const {
     return "subproblem_function_tolerance must be in [0, 1)";
   if (ceres::LineSearchInterpolationType t; !LineSearchType(subproblem_line_search, &t))
     return "subproblem_line_search must be bisection, quadratic or cubic (got '" + subproblem_line_search + "')";
+  if (subproblem_line_search_iterations < 0 || subproblem_line_search_iterations > 100)
+    return "subproblem_line_search_iterations must be in [0, 100]";
   if (stagnation_window < 1 || !(stagnation_rel >= 0) || max_steps < 1)
     return "stagnation_window >= 1, stagnation_rel >= 0 and max_steps >= 1 are required";
   return "";
@@ -285,6 +301,7 @@ double SqpSolver::SolveSubproblem(Trajectory* x_new) {
   ceres_options_.initial_trust_region_radius = lm_radius_;
   ceres::Solve(ceres_options_, &sub->problem, &summary);
   statistics_.subproblem_ms += MsSince(t0);
+  CountCeresWork(summary, &statistics_);
   if (options_.subproblem_warm_radius && !summary.iterations.empty())
     lm_radius_ = std::clamp(summary.iterations.back().trust_region_radius, kMinWarmRadius, kMaxWarmRadius);
   *x_new = sub->x;

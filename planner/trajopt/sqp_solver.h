@@ -47,6 +47,12 @@ struct SqpOptions {
   // trial points; on 112 SwitchOpt trials it took the median from 115 to 74 iterations and 558 to 385 ms,
   // success 99.1 -> 100 %; quadratic was cheaper per solve but needed more iterations (131 vs 109).
   std::string subproblem_line_search = "bisection";
+  // The most trial steps of that line search (Solver::Options::max_num_line_search_step_size_iterations;
+  // 0 turns it off). The search starts at the full LM step and halves it until Armijo's sufficient decrease
+  // holds, measured against the slope of the unprojected step: where the step pushes coordinates already on
+  // their bounds, the projected points never satisfy it, the search runs out, and Ceres takes the full step,
+  // which LM then rejects. Such exhausted searches are most of a solve's residual evaluations.
+  int subproblem_line_search_iterations = 20;
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
   // Ceres' Jacobi-scaled units: LM's damping starts at 1 / radius times the diagonal of the scaled J'J).
   // Default Ceres' own 1e4, nearly Gauss-Newton: its steps leave the trust box and switch on hinges the

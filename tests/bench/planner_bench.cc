@@ -226,6 +226,16 @@ void SqpSteps(benchmark::State& state, const SqpOptions& options) {
   state.counters["subproblem_ms"] = d.subproblem_ms / steps;
   state.counters["evaluate_ms"] = d.evaluate_ms / steps;
   state.counters["solves_per_step"] = d.subproblem_solves / steps;
+  // Inside Ceres, per solve: LM iterations, rejected ones, evaluations, line-search contractions, time splits.
+  const double solves = std::max(1, d.subproblem_solves);
+  state.counters["lm_its"] = d.lm_iterations / solves;
+  state.counters["lm_rejected"] = d.lm_rejected / solves;
+  state.counters["res_evals"] = d.residual_evaluations / solves;
+  state.counters["jac_evals"] = d.jacobian_evaluations / solves;
+  state.counters["ls_steps"] = d.line_search_steps / solves;
+  state.counters["linsolve_ms"] = d.linear_solver_ms / solves;
+  state.counters["res_eval_ms"] = d.residual_eval_ms / solves;
+  state.counters["jac_eval_ms"] = d.jacobian_eval_ms / solves;
 }
 void BM_SqpStep(benchmark::State& state) { SqpSteps(state, SqpOptions{}); }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);

@@ -79,6 +79,7 @@ std::vector<TuningFlag> BuildTable() {
       Switch("subproblem-warm-radius", OPTION(sqp.subproblem_warm_radius), "1: each subproblem starts Ceres LM at the previous one's final radius; 0: always at --subproblem-radius"),
       Real("subproblem-ftol", OPTION(sqp.subproblem_function_tolerance), 0.0, 0.999, "F", "Ceres LM stops once an iteration lowers the subproblem's cost by less than this fraction"),
       Text("subproblem-line-search", OPTION(sqp.subproblem_line_search), "bisection|quadratic|cubic", "Ceres' line search after each LM step"),
+      Int("subproblem-line-search-iterations", OPTION(sqp.subproblem_line_search_iterations), 0, 100, "N", "most trial steps of that line search (0: none)"),
   }, &t);
   AddGroup("SwitchOpt", {
       Real("lambda-sw", OPTION(switchopt.lambda_sw), 0.0, 1e6, "L", "eq. 11 switching cost per editable fraction s_t / N, merit units"),
