@@ -51,7 +51,9 @@ struct SqpOptions {
   // 0 turns it off). The search starts at the full LM step and halves it until Armijo's sufficient decrease
   // holds, measured against the slope of the unprojected step: where the step pushes coordinates already on
   // their bounds, the projected points never satisfy it, the search runs out, and Ceres takes the full step,
-  // which LM then rejects. Such exhausted searches are most of a solve's residual evaluations.
+  // which LM then rejects. Such exhausted searches are most of a solve's residual evaluations (58 per solve
+  // on BM_SqpStep). Default Ceres' own 20: capped at 10 (38 per solve) answers change, `single` lost one
+  // of 75 successes on 25 pairs and neither method finished sooner (README, "The SQP step").
   int subproblem_line_search_iterations = 20;
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
   // Ceres' Jacobi-scaled units: LM's damping starts at 1 / radius times the diagonal of the scaled J'J).

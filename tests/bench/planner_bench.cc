@@ -248,6 +248,14 @@ void BM_SqpStepWarmLm(benchmark::State& state) {
   SqpSteps(state, o);
 }
 BENCHMARK(BM_SqpStepWarmLm)->Unit(benchmark::kMillisecond);
+// The same with Ceres' projected line search capped at 10 trial points instead of 20 (not the default:
+// README, "The SQP step").
+void BM_SqpStepLineSearch10(benchmark::State& state) {
+  SqpOptions o;
+  o.subproblem_line_search_iterations = 10;
+  SqpSteps(state, o);
+}
+BENCHMARK(BM_SqpStepLineSearch10)->Unit(benchmark::kMillisecond);
 
 // One collision query with gradients (what a linearization does per waypoint) along the seed toward the
 // drill's first reachable grasp on scene 10, waypoint after waypoint of its 30 (sim_bench's BM_CollisionQuery
