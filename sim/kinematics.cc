@@ -1,30 +1,108 @@
 #include "sim/kinematics.h"
 
 #include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
 
 namespace switchopt {
 
+static_assert(kDof <= 32, "Kinematics keeps a body's planning-joint ancestors in a 32-bit mask");
+
 Kinematics::Kinematics(const World& world) : world_(world), data_(world.NewData()) {
-  const int nv = world.model()->nv;
-  jacp_.resize(3 * nv);
-  jacr_.resize(3 * nv);
+  const mjModel* m = world.model();
+  const auto& names = world.group().joint_names;
+  for (int c = 0; c < kDof; ++c) {
+    joint_[c] = m->dof_jntid[world.planned_dof()[c]];
+    const int type = m->jnt_type[joint_[c]];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
+      throw std::runtime_error("Kinematics: planning joint '" + names[c] + "' is neither hinge nor slide");
+    hinge_[c] = type == mjJNT_HINGE;
+  }
+  IndexMovedBodies();
   const auto& adr = world.planned_qpos();
   for (int i = 0; i < kDof; ++i) q_[i] = data_->qpos[adr[i]];
-  SetConfiguration(q_);
+  mj_kinematics(m, data_.get());  // every pose at the start configuration; the unmoved ones stay
+}
+
+void Kinematics::IndexMovedBodies() {
+  const mjModel* m = world_.model();
+  columns_.assign(m->nbody, 0);
+  std::vector<bool> moved(m->nbody, false);
+  for (int b = 1; b < m->nbody; ++b) {  // MuJoCo numbers a parent before its children
+    const int parent = m->body_parentid[b];
+    columns_[b] = columns_[parent];
+    for (int c = 0; c < kDof; ++c)
+      if (m->jnt_bodyid[joint_[c]] == b) columns_[b] |= 1u << c;
+    moved[b] = columns_[b] != 0;
+    if (!moved[b]) continue;
+    moved_bodies_.push_back(b);
+    if (m->body_mocapid[b] >= 0) incremental_ = false;
+    for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j)
+      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) incremental_ = false;
+  }
+  for (int g = 0; g < m->ngeom; ++g)
+    if (moved[m->geom_bodyid[g]]) moved_geoms_.push_back(g);
+  for (int s = 0; s < m->nsite; ++s)
+    if (moved[m->site_bodyid[s]]) moved_sites_.push_back(s);
 }
 
 void Kinematics::SetConfiguration(const JointVector& q) {
   q_ = q;
+  const mjModel* m = world_.model();
+  mjData* d = data_.get();
   const auto& adr = world_.planned_qpos();
-  for (int i = 0; i < kDof; ++i) data_->qpos[adr[i]] = q[i];
-  mj_kinematics(world_.model(), data_.get());
-  com_valid_ = false;
+  for (int i = 0; i < kDof; ++i) d->qpos[adr[i]] = q[i];
+  if (!incremental_) {
+    mj_kinematics(m, d);
+    return;
+  }
+  for (int b : moved_bodies_) UpdateBody(b);
+  for (int g : moved_geoms_)
+    mj_local2Global(d, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g, m->geom_quat + 4 * g,
+                    m->geom_bodyid[g], m->geom_sameframe[g]);
+  for (int s : moved_sites_)
+    mj_local2Global(d, d->site_xpos + 3 * s, d->site_xmat + 9 * s, m->site_pos + 3 * s, m->site_quat + 4 * s,
+                    m->site_bodyid[s], m->site_sameframe[s]);
 }
 
-void Kinematics::EnsureJacobianData() const {
-  if (com_valid_) return;
-  mj_comPos(world_.model(), data_.get());  // cdof and subtree_com: needed by mj_jac
-  com_valid_ = true;
+void Kinematics::UpdateBody(int b) {
+  const mjModel* m = world_.model();
+  mjData* d = data_.get();
+  const int parent = m->body_parentid[b];
+  mjtNum xpos[3], xquat[4];
+  if (parent > 0) {  // the body's fixed offset in its parent
+    mju_rotVecMat(xpos, m->body_pos + 3 * b, d->xmat + 9 * parent);
+    mju_addTo3(xpos, d->xpos + 3 * parent);
+    mju_mulQuat(xquat, d->xquat + 4 * parent, m->body_quat + 4 * b);
+  } else {
+    mju_copy3(xpos, m->body_pos + 3 * b);
+    mju_copy4(xquat, m->body_quat + 4 * b);
+  }
+  for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+    const int a = m->jnt_qposadr[j];
+    const mjtNum value = d->qpos[a] - m->qpos0[a];  // MuJoCo measures joints from qpos0
+    mjtNum* axis = d->xaxis + 3 * j;
+    mjtNum* anchor = d->xanchor + 3 * j;
+    mju_rotVecQuat(axis, m->jnt_axis + 3 * j, xquat);
+    mju_rotVecQuat(anchor, m->jnt_pos + 3 * j, xquat);
+    mju_addTo3(anchor, xpos);
+    if (m->jnt_type[j] == mjJNT_SLIDE) {
+      mju_addToScl3(xpos, axis, value);
+    } else {  // hinge: turn about the axis, then move the origin so the anchor stays put
+      mjtNum turn[4], offset[3];
+      mju_axisAngle2Quat(turn, m->jnt_axis + 3 * j, value);
+      mju_mulQuat(xquat, xquat, turn);
+      mju_rotVecQuat(offset, m->jnt_pos + 3 * j, xquat);
+      mju_sub3(xpos, anchor, offset);
+    }
+  }
+  mju_normalize4(xquat);
+  mju_copy4(d->xquat + 4 * b, xquat);
+  mju_copy3(d->xpos + 3 * b, xpos);
+  mju_quat2Mat(d->xmat + 9 * b, xquat);
+  // Inertial frame: geoms and sites may be placed in it (sameframe 2).
+  mj_local2Global(d, d->xipos + 3 * b, d->ximat + 9 * b, m->body_ipos + 3 * b, m->body_iquat + 4 * b, b,
+                  m->body_sameframe[b]);
 }
 
 Pose SitePose(const mjData* d, int site) {
@@ -35,36 +113,36 @@ Pose SitePose(const mjData* d, int site) {
   return p;
 }
 
-FrameJacobian PlanningSiteJacobian(const mjModel* m, mjData* d, int site, const std::array<int, kDof>& dof,
-                                   std::vector<double>* jacp, std::vector<double>* jacr) {
-  mj_jacSite(m, d, jacp->data(), jacr->data(), site);
-  const int nv = m->nv;
+Pose Kinematics::FramePose(int site) const { return SitePose(data_.get(), site); }
+
+Eigen::Vector3d Kinematics::AngularColumn(int c) const {
+  if (!hinge_[c]) return Eigen::Vector3d::Zero();
+  return Eigen::Map<const Eigen::Vector3d>(data_->xaxis + 3 * joint_[c]);
+}
+
+Eigen::Vector3d Kinematics::LinearColumn(int c, const Eigen::Vector3d& p) const {
+  const Eigen::Map<const Eigen::Vector3d> axis(data_->xaxis + 3 * joint_[c]);
+  if (!hinge_[c]) return axis;
+  return axis.cross(p - Eigen::Map<const Eigen::Vector3d>(data_->xanchor + 3 * joint_[c]));
+}
+
+FrameJacobian Kinematics::Jacobian(int site) const {
+  const std::uint32_t columns = columns_[world_.model()->site_bodyid[site]];
+  const Eigen::Map<const Eigen::Vector3d> p(data_->site_xpos + 3 * site);
   FrameJacobian J = FrameJacobian::Zero();
   for (int c = 0; c < kDof; ++c) {
-    if (dof[c] < 0) continue;
-    for (int r = 0; r < 3; ++r) {
-      J(r, c) = (*jacp)[r * nv + dof[c]];
-      J(r + 3, c) = (*jacr)[r * nv + dof[c]];
-    }
+    if (!(columns >> c & 1u)) continue;  // joint c does not move the site
+    J.col(c).head<3>() = LinearColumn(c, p);
+    J.col(c).tail<3>() = AngularColumn(c);
   }
   return J;
 }
 
-Pose Kinematics::FramePose(int site) const { return SitePose(data_.get(), site); }
-
-FrameJacobian Kinematics::Jacobian(int site) const {
-  EnsureJacobianData();
-  return PlanningSiteJacobian(world_.model(), data_.get(), site, world_.planned_dof(), &jacp_, &jacr_);
-}
-
 Eigen::Matrix<double, 3, kDof> Kinematics::PointJacobian(int body, const Eigen::Vector3d& p_world) const {
-  EnsureJacobianData();
-  mj_jac(world_.model(), data_.get(), jacp_.data(), nullptr, p_world.data(), body);
-  const int nv = world_.model()->nv;
-  Eigen::Matrix<double, 3, kDof> J;
-  const auto& dof = world_.planned_dof();
+  const std::uint32_t columns = columns_[body];
+  Eigen::Matrix<double, 3, kDof> J = Eigen::Matrix<double, 3, kDof>::Zero();
   for (int c = 0; c < kDof; ++c)
-    for (int r = 0; r < 3; ++r) J(r, c) = jacp_[r * nv + dof[c]];
+    if (columns >> c & 1u) J.col(c) = LinearColumn(c, p_world);
   return J;
 }
 

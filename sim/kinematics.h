@@ -2,10 +2,22 @@
 //
 // Owns one mjData, so each thread needs its own Kinematics. Joints outside the planning group stay at the
 // start configuration. All results are in the world frame (== base_footprint).
+//
+// Why not mj_kinematics per configuration: it recomputes every body of the query model (both arms, head,
+// base, every scene body) although only the planning joints change. At construction mj_kinematics runs
+// once at the start configuration, and the bodies the planning joints move (their subtrees) are listed in
+// MuJoCo's body order (parents first); SetConfiguration recomputes only those, composed as MuJoCo 2.2
+// does (body pos/quat in the parent, then each joint's rotation about its anchor or translation along its
+// axis, quaternion normalized), and writes xpos, xquat, xmat, xipos, ximat, xanchor, xaxis, geom_xpos,
+// geom_xmat, site_xpos and site_xmat of those bodies into the same mjData: what mj_kinematics would have
+// written there (tested to 1e-12). Fields mj_kinematics does not fill (cdof, subtree_com, cam/light poses)
+// are not current. A model whose moved bodies carry a ball or free joint, or a mocap body, falls back to
+// mj_kinematics per configuration.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "models/robot_description.h"
@@ -17,21 +29,16 @@ namespace switchopt {
 // joint unit), both in the world frame. Columns in World::group() joint order.
 using FrameJacobian = Eigen::Matrix<double, 6, kDof>;
 
-// Shared by Kinematics and ChainKinematics. The pose of a site of d (world frame), and the site's
-// Jacobian columns of the planning joints: dof[c] is planning joint c's dof address in m, < 0 for a joint
-// m lacks (its column is zero). mj_kinematics and mj_comPos must be current; jacp/jacr: 3 x nv scratch.
+// The pose of a site of d (world frame); d's site_xpos and site_xmat must be current.
 Pose SitePose(const mjData* d, int site);
-FrameJacobian PlanningSiteJacobian(const mjModel* m, mjData* d, int site, const std::array<int, kDof>& dof,
-                                   std::vector<double>* jacp, std::vector<double>* jacr);
 
 class Kinematics {
  public:
+  // Throws std::runtime_error if a planning joint is neither hinge nor slide.
   explicit Kinematics(const World& world);
 
-  // Sets the planning joints and recomputes positions and orientations (mj_kinematics). The quantities
-  // Jacobians need (mj_comPos) follow on the first Jacobian asked for at this configuration: most
-  // configurations a planner visits (rejected steps, path-check samples, IK line searches) need none.
-  // Everything queried afterwards refers to this configuration.
+  // Sets the planning joints and recomputes the poses of the bodies they move (see above). Everything
+  // queried afterwards refers to this configuration.
   void SetConfiguration(const JointVector& q);
   const JointVector& configuration() const { return q_; }
 
@@ -44,12 +51,21 @@ class Kinematics {
   mjData* data() const { return data_.get(); }
 
  private:
+  void IndexMovedBodies();
+  void UpdateBody(int body);  // xpos, xquat, xmat, xipos, ximat and its joints' xanchor, xaxis
+  // Column c of the Jacobian of world point p on a body below planning joint c (m or unitless per unit).
+  Eigen::Vector3d LinearColumn(int c, const Eigen::Vector3d& p) const;
+  Eigen::Vector3d AngularColumn(int c) const;
+
   const World& world_;
   MjDataPtr data_;
   JointVector q_;
-  void EnsureJacobianData() const;            // mj_comPos once per configuration
-  mutable bool com_valid_ = false;
-  mutable std::vector<double> jacp_, jacr_;  // 3 x nv scratch
+  std::array<int, kDof> joint_{};           // MuJoCo joint id of each planning joint
+  std::array<bool, kDof> hinge_{};          // else slide
+  bool incremental_ = true;                 // false: mj_kinematics per configuration
+  std::vector<int> moved_bodies_;           // body order: parents first
+  std::vector<int> moved_geoms_, moved_sites_;
+  std::vector<std::uint32_t> columns_;      // per body: bit c set if planning joint c is an ancestor
 };
 
 }  // namespace switchopt

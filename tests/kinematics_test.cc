@@ -2,6 +2,8 @@
 // differences; World construction errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "sim/kinematics.h"
@@ -119,6 +121,91 @@ TEST_F(KinematicsTest, JacobianMatchesFiniteDifferences) {
       EXPECT_LT((dr - J.block<3, 1>(3, c)).norm(), 1e-6 + 1e-4 * dr.norm()) << "column " << c;
     }
   }
+}
+
+// Kinematics recomputes only the bodies the planning joints move: every pose it leaves in its mjData and
+// every Jacobian must be what mj_kinematics / mj_jac give on the whole model, for both arms' groups, over a
+// sequence of configurations (so a field left stale from the previous one shows).
+void ExpectMatchesMujoco(const World& world, unsigned seed) {
+  const mjModel* m = world.model();
+  Kinematics kin(world);
+  MjDataPtr ref = world.NewData();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> jacp(3 * m->nv), jacr(3 * m->nv);
+  auto max_diff = [](const double* a, const double* b, int n) {
+    double e = 0;
+    for (int i = 0; i < n; ++i) e = std::max(e, std::abs(a[i] - b[i]));
+    return e;
+  };
+  const auto& dof = world.planned_dof();
+  for (int sample = 0; sample < 40; ++sample) {
+    JointVector q;
+    for (int k = 0; k < kDof; ++k)
+      q[k] = world.lower_limits()[k] + u(rng) * (world.upper_limits()[k] - world.lower_limits()[k]);
+    kin.SetConfiguration(q);
+    for (int k = 0; k < kDof; ++k) ref->qpos[world.planned_qpos()[k]] = q[k];
+    mj_kinematics(m, ref.get());
+    mj_comPos(m, ref.get());
+    const mjData* d = kin.data();
+    EXPECT_LT(max_diff(d->xpos, ref->xpos, 3 * m->nbody), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->xquat, ref->xquat, 4 * m->nbody), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->xmat, ref->xmat, 9 * m->nbody), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->xipos, ref->xipos, 3 * m->nbody), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->ximat, ref->ximat, 9 * m->nbody), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->xanchor, ref->xanchor, 3 * m->njnt), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->xaxis, ref->xaxis, 3 * m->njnt), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->geom_xpos, ref->geom_xpos, 3 * m->ngeom), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->geom_xmat, ref->geom_xmat, 9 * m->ngeom), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->site_xpos, ref->site_xpos, 3 * m->nsite), 1e-12) << "sample " << sample;
+    EXPECT_LT(max_diff(d->site_xmat, ref->site_xmat, 9 * m->nsite), 1e-12) << "sample " << sample;
+    // Point Jacobians: a random point near a random body (scene bodies give zero columns).
+    for (int probe = 0; probe < 20; ++probe) {
+      const int body = 1 + static_cast<int>(u(rng) * (m->nbody - 1)) % (m->nbody - 1);
+      Eigen::Vector3d p(ref->xpos + 3 * body);
+      p += 0.2 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      mj_jac(m, ref.get(), jacp.data(), nullptr, p.data(), body);
+      const Eigen::Matrix<double, 3, kDof> J = kin.PointJacobian(body, p);
+      for (int c = 0; c < kDof; ++c)
+        for (int r = 0; r < 3; ++r)
+          ASSERT_NEAR(J(r, c), jacp[r * m->nv + dof[c]], 1e-12)
+              << "sample " << sample << " body " << mj_id2name(m, mjOBJ_BODY, body) << " column " << c;
+    }
+    for (int site = 0; site < m->nsite; ++site) {
+      mj_jacSite(m, ref.get(), jacp.data(), jacr.data(), site);
+      const FrameJacobian J = kin.Jacobian(site);
+      for (int c = 0; c < kDof; ++c)
+        for (int r = 0; r < 3; ++r) {
+          ASSERT_NEAR(J(r, c), jacp[r * m->nv + dof[c]], 1e-12) << "site " << mj_id2name(m, mjOBJ_SITE, site);
+          ASSERT_NEAR(J(r + 3, c), jacr[r * m->nv + dof[c]], 1e-12) << "site " << mj_id2name(m, mjOBJ_SITE, site);
+        }
+    }
+  }
+}
+
+TEST(KinematicsAgainstMujoco, RightArmGroupMatchesMjKinematicsAndMjJac) {
+  ExpectMatchesMujoco(*World::Load(10, Arm::kRight), 11);
+}
+
+TEST(KinematicsAgainstMujoco, LeftArmGroupMatchesMjKinematicsAndMjJac) {
+  ExpectMatchesMujoco(*World::Load(25, Arm::kLeft), 12);
+}
+
+// A URDF puts every joint at its child link's origin and MuJoCo's reference qpos0 at 0, so the two
+// models above cannot tell whether a hinge turns about its anchor or whether joint values are measured
+// from qpos0. Here every joint is moved off its body's origin and given a nonzero qpos0 (the model edited
+// before Kinematics reads it; mj_kinematics sees the same edit).
+TEST(KinematicsAgainstMujoco, OffCentreJointsAndNonzeroReference) {
+  const auto world = World::Load(10, Arm::kRight);
+  mjModel* m = const_cast<mjModel*>(world->model());
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;
+    m->jnt_pos[3 * j] += 0.03;
+    m->jnt_pos[3 * j + 1] -= 0.02;
+    m->jnt_pos[3 * j + 2] += 0.05;
+    m->qpos0[m->jnt_qposadr[j]] += 0.1;
+  }
+  ExpectMatchesMujoco(*world, 13);
 }
 
 TEST_F(KinematicsTest, UnknownFrameAndObjectAreInvalidArguments) {
