@@ -40,10 +40,18 @@ void Kinematics::IndexMovedBodies() {
     for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j)
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) incremental_ = false;
   }
-  for (int g = 0; g < m->ngeom; ++g)
-    if (moved[m->geom_bodyid[g]]) moved_geoms_.push_back(g);
-  for (int s = 0; s < m->nsite; ++s)
-    if (moved[m->site_bodyid[s]]) moved_sites_.push_back(s);
+  // Inertial frames cost a quarter of an update and nothing reads them but geoms and sites placed in them.
+  needs_inertial_.assign(m->nbody, false);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!moved[m->geom_bodyid[g]]) continue;
+    moved_geoms_.push_back(g);
+    if (m->geom_sameframe[g] == 2) needs_inertial_[m->geom_bodyid[g]] = true;
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    if (!moved[m->site_bodyid[s]]) continue;
+    moved_sites_.push_back(s);
+    if (m->site_sameframe[s] == 2) needs_inertial_[m->site_bodyid[s]] = true;
+  }
 }
 
 void Kinematics::SetConfiguration(const JointVector& q) {
@@ -100,7 +108,7 @@ void Kinematics::UpdateBody(int b) {
   mju_copy4(d->xquat + 4 * b, xquat);
   mju_copy3(d->xpos + 3 * b, xpos);
   mju_quat2Mat(d->xmat + 9 * b, xquat);
-  // Inertial frame: geoms and sites may be placed in it (sameframe 2).
+  if (!needs_inertial_[b]) return;
   mj_local2Global(d, d->xipos + 3 * b, d->ximat + 9 * b, m->body_ipos + 3 * b, m->body_iquat + 4 * b, b,
                   m->body_sameframe[b]);
 }

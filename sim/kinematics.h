@@ -8,11 +8,12 @@
 // once at the start configuration, and the bodies the planning joints move (their subtrees) are listed in
 // MuJoCo's body order (parents first); SetConfiguration recomputes only those, composed as MuJoCo 2.2
 // does (body pos/quat in the parent, then each joint's rotation about its anchor or translation along its
-// axis, quaternion normalized), and writes xpos, xquat, xmat, xipos, ximat, xanchor, xaxis, geom_xpos,
-// geom_xmat, site_xpos and site_xmat of those bodies into the same mjData: what mj_kinematics would have
-// written there (tested to 1e-12). Fields mj_kinematics does not fill (cdof, subtree_com, cam/light poses)
-// are not current. A model whose moved bodies carry a ball or free joint, or a mocap body, falls back to
-// mj_kinematics per configuration.
+// axis, quaternion normalized), and writes xpos, xquat, xmat, xanchor, xaxis, geom_xpos, geom_xmat,
+// site_xpos and site_xmat of those bodies into the same mjData: what mj_kinematics would have written
+// there (tested to 1e-12). Not current for moved bodies: xipos and ximat (inertial frames; kept only where
+// a geom or site is placed in one), and what mj_kinematics does not compute either (cdof, subtree_com,
+// cam/light poses): nothing reads them from a Kinematics. A model whose moved bodies carry a ball or free
+// joint, or a mocap body, falls back to mj_kinematics per configuration.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,7 +53,7 @@ class Kinematics {
 
  private:
   void IndexMovedBodies();
-  void UpdateBody(int body);  // xpos, xquat, xmat, xipos, ximat and its joints' xanchor, xaxis
+  void UpdateBody(int body);  // xpos, xquat, xmat, its joints' xanchor, xaxis (and xipos, ximat if needed)
   // Column c of the Jacobian of world point p on a body below planning joint c (m or unitless per unit).
   Eigen::Vector3d LinearColumn(int c, const Eigen::Vector3d& p) const;
   Eigen::Vector3d AngularColumn(int c) const;
@@ -66,6 +67,7 @@ class Kinematics {
   std::vector<int> moved_bodies_;           // body order: parents first
   std::vector<int> moved_geoms_, moved_sites_;
   std::vector<std::uint32_t> columns_;      // per body: bit c set if planning joint c is an ancestor
+  std::vector<bool> needs_inertial_;        // per body: a geom or site sits in its inertial frame
 };
 
 }  // namespace switchopt

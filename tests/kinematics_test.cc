@@ -151,8 +151,6 @@ void ExpectMatchesMujoco(const World& world, unsigned seed) {
     EXPECT_LT(max_diff(d->xpos, ref->xpos, 3 * m->nbody), 1e-12) << "sample " << sample;
     EXPECT_LT(max_diff(d->xquat, ref->xquat, 4 * m->nbody), 1e-12) << "sample " << sample;
     EXPECT_LT(max_diff(d->xmat, ref->xmat, 9 * m->nbody), 1e-12) << "sample " << sample;
-    EXPECT_LT(max_diff(d->xipos, ref->xipos, 3 * m->nbody), 1e-12) << "sample " << sample;
-    EXPECT_LT(max_diff(d->ximat, ref->ximat, 9 * m->nbody), 1e-12) << "sample " << sample;
     EXPECT_LT(max_diff(d->xanchor, ref->xanchor, 3 * m->njnt), 1e-12) << "sample " << sample;
     EXPECT_LT(max_diff(d->xaxis, ref->xaxis, 3 * m->njnt), 1e-12) << "sample " << sample;
     EXPECT_LT(max_diff(d->geom_xpos, ref->geom_xpos, 3 * m->ngeom), 1e-12) << "sample " << sample;
@@ -193,8 +191,9 @@ TEST(KinematicsAgainstMujoco, LeftArmGroupMatchesMjKinematicsAndMjJac) {
 
 // A URDF puts every joint at its child link's origin and MuJoCo's reference qpos0 at 0, so the two
 // models above cannot tell whether a hinge turns about its anchor or whether joint values are measured
-// from qpos0. Here every joint is moved off its body's origin and given a nonzero qpos0 (the model edited
-// before Kinematics reads it; mj_kinematics sees the same edit).
+// from qpos0. Here every joint is moved off its body's origin and given a nonzero qpos0, and every geom
+// and site is placed in its body's inertial frame, the one frame Kinematics keeps only where needed (the
+// model edited before Kinematics reads it; mj_kinematics sees the same edit).
 TEST(KinematicsAgainstMujoco, OffCentreJointsAndNonzeroReference) {
   const auto world = World::Load(10, Arm::kRight);
   mjModel* m = const_cast<mjModel*>(world->model());
@@ -205,6 +204,8 @@ TEST(KinematicsAgainstMujoco, OffCentreJointsAndNonzeroReference) {
     m->jnt_pos[3 * j + 2] += 0.05;
     m->qpos0[m->jnt_qposadr[j]] += 0.1;
   }
+  for (int g = 0; g < m->ngeom; ++g) m->geom_sameframe[g] = 2;
+  for (int s = 0; s < m->nsite; ++s) m->site_sameframe[s] = 2;
   ExpectMatchesMujoco(*world, 13);
 }
 
