@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "sim/kinematics.h"
 #include "tests/test_scene.h"
@@ -207,6 +209,19 @@ TEST(KinematicsAgainstMujoco, OffCentreJointsAndNonzeroReference) {
   for (int g = 0; g < m->ngeom; ++g) m->geom_sameframe[g] = 2;
   for (int s = 0; s < m->nsite; ++s) m->site_sameframe[s] = 2;
   ExpectMatchesMujoco(*world, 13);
+}
+
+// Jacobian columns are one joint axis each: a planning joint of another type is refused, naming it.
+TEST(KinematicsAgainstMujoco, PlanningJointNeitherHingeNorSlideIsAClearError) {
+  const auto world = World::Load(10, Arm::kRight);
+  mjModel* m = const_cast<mjModel*>(world->model());
+  m->jnt_type[m->dof_jntid[world->planned_dof()[3]]] = mjJNT_BALL;
+  try {
+    Kinematics kin(*world);
+    FAIL() << "accepted a ball joint in the planning group";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(world->group().joint_names[3]), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(KinematicsTest, UnknownFrameAndObjectAreInvalidArguments) {
