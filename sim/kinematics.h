@@ -43,6 +43,9 @@ class Kinematics {
   void SetConfiguration(const JointVector& q);
   const JointVector& configuration() const { return q_; }
 
+  // Jacobians: one column per planning joint above the body (hinge: axis x (p - anchor) and axis; slide:
+  // axis and 0, from the joints' world axes and anchors of this configuration), the others zero; equal to
+  // mj_jac's columns to rounding (tested to 1e-12). No mj_comPos: const calls touch no shared state.
   Pose FramePose(int site) const;               // T_world_frame
   FrameJacobian Jacobian(int site) const;        // of the site origin
   // Jacobian of an arbitrary world point rigidly attached to `body` (3 x kDof, m per joint unit).
