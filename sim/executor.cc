@@ -32,6 +32,8 @@ std::string ExecutionOptions::Validate() const {
        {Check(velocity_scale > 0 && velocity_scale <= 1, "velocity_scale must be in (0, 1]"),
         Check(max_acceleration > 0, "max_acceleration must be > 0"),
         Check(min_segment_duration_s >= 0, "min_segment_duration_s must be >= 0"),
+        Check(final_approach_distance_m >= 0, "final_approach_distance_m must be >= 0"),
+        Check(final_approach_speed > 0 && final_approach_speed <= 1, "final_approach_speed must be in (0, 1]"),
         Check(close_force_n > 0 && close_force_n <= 16, "close_force_n must be in (0, 16] N"),
         Check(close_overtravel_m >= 0, "close_overtravel_m must be >= 0"),
         Check(close_duration_s > 0, "close_duration_s must be > 0"),

@@ -4,7 +4,10 @@
 // Phases (ExecutionFrame::phase):
 //   "approach": the plan, time-parameterized within the URDF velocity limits (sim/trajectory_timing.h),
 //               tracked by the position servos (sim/physics_session.h). Fingers follow the plan's finger
-//               joints (the plan opens them after its standoff waypoint).
+//               joints (the plan opens them after its standoff waypoint). With final_approach_distance_m
+//               > 0 the plan's tail whose grasping frame stays that close to the grasp position (the
+//               standoff-to-grasp move, planned 2 mm clear of the target) runs at final_approach_speed of
+//               the approach's velocity and acceleration limits (FinalApproachStart, sim/grasp_run.h).
 //   "open":     fingers driven to grasp_opening_m / 2 each (a no-op when the plan already ends there).
 //   "close":    finger references ramp to options.close_overtravel_m below the closed stop over
 //               close_duration_s, then settle for close_settle_s. The finger actuators' forcerange is
@@ -38,6 +41,14 @@ struct ExecutionOptions {
   double velocity_scale = 0.5;          // fraction of the URDF velocity limits used, (0, 1]
   double max_acceleration = 2.0;        // per joint, rad/s^2 (m/s^2 for torso and fingers), > 0
   double min_segment_duration_s = 0.02; // floor for each waypoint-to-waypoint segment, >= 0
+  // The final approach, timed apart: the servos lag the reference by a few mm at the approach's speed
+  // (~5 mm at 0.5 of the limits), more than the 2 mm the plan keeps from the target from its standoff on, so
+  // a finger touched the target on the way in, pushed or tipped it and the close missed (every "not lifted"
+  // after a plan that `sequence --replay` showed in the all-20 run at 83c5c4d but the scissors). The plan's
+  // tail whose grasping frame stays within final_approach_distance_m of its grasp position runs at
+  // final_approach_speed times velocity_scale and max_acceleration. 0 = no separate final approach.
+  double final_approach_distance_m = 0.0;  // >= 0 (the physics sequences: the 0.10 m standoff + 0.02)
+  double final_approach_speed = 1.0;       // (0, 1]
   double close_force_n = 10.0;          // squeeze force limit per finger (N), (0, 16]: URDF effort is 16 N
   double close_overtravel_m = 0.02;     // finger reference below the closed stop while closing (m), >= 0
   double close_duration_s = 0.8;        // finger reference ramp from open to closed (s), > 0

@@ -86,6 +86,23 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
   return path;
 }
 
+int FinalApproachStart(const World& world, const std::vector<JointVector>& path, double distance_m) {
+  if (path.empty()) throw std::invalid_argument("FinalApproachStart: empty path");
+  const int last = static_cast<int>(path.size()) - 1;
+  if (distance_m <= 0) return last;
+  Kinematics kin(world);
+  const int site = world.FrameSite(world.grasp_frame());
+  kin.SetConfiguration(path[last]);
+  const Eigen::Vector3d goal = kin.FramePose(site).position;
+  int start = last;
+  while (start > 0) {
+    kin.SetConfiguration(path[start - 1]);
+    if ((kin.FramePose(site).position - goal).norm() > distance_m) break;
+    --start;
+  }
+  return start;
+}
+
 GraspRun::GraspRun(const World& world, const std::string& target, const ExecutionOptions& options)
     : world_(world),
       options_(options),
@@ -128,8 +145,21 @@ JointVector GraspRun::RunGraspPhases(const std::vector<JointVector>& waypoints, 
   const TimingLimits limits = Limits();
   std::vector<JointVector> approach = {world_.start_configuration()};
   approach.insert(approach.end(), waypoints.begin(), waypoints.end());
-  const TimedPath approach_path(approach, limits);
-  JointVector q = RunPhase("approach", approach_path.duration_s(), PathReference(approach_path));
+  // Transit at the approach's limits, then the final approach (FinalApproachStart) slower: both end at
+  // rest (TimedPath's segments are rest-to-rest), so the split adds no jerk.
+  const int final_start = FinalApproachStart(world_, approach, options_.final_approach_distance_m);
+  JointVector q = approach.front();
+  if (final_start > 0) {
+    const TimedPath transit(std::vector<JointVector>(approach.begin(), approach.begin() + final_start + 1), limits);
+    q = RunPhase("approach", transit.duration_s(), PathReference(transit));
+  }
+  if (final_start < static_cast<int>(approach.size()) - 1) {
+    TimingLimits slow = limits;
+    slow.max_velocity *= options_.final_approach_speed;
+    slow.max_acceleration *= options_.final_approach_speed;
+    const TimedPath final_approach(std::vector<JointVector>(approach.begin() + final_start, approach.end()), slow);
+    q = RunPhase("approach", final_approach.duration_s(), PathReference(final_approach));
+  }
 
   JointVector q_open = q;
   q_open.tail<kDof - kArmDof>().setConstant(grasp_opening_m / 2);

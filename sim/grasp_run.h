@@ -37,6 +37,11 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
                                             const Eigen::Vector3d& delta_m, int steps,
                                             const Eigen::AngleAxisd& turn_world = Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()));
 
+// The index in `path` (joint waypoints) from which the grasping frame stays within distance_m of its
+// position at the last waypoint: the final approach. path.size() - 1 when only the last one is (or
+// distance_m <= 0), 0 when all are. Throws std::invalid_argument for an empty path.
+int FinalApproachStart(const World& world, const std::vector<JointVector>& path, double distance_m);
+
 // The gripper's widest opening (m): both fingers at their 0.045 m stop.
 constexpr double kMaxFingerOpeningM = 0.09;
 

@@ -62,6 +62,8 @@ struct PickAndPlaceOptions {
     e.lift_height_m = 0.25;  // SceneReplica: a Cartesian +0.25 m in z
     e.lift_ik_steps = 25;    // 1 cm per waypoint, as ExecuteGrasp's default lift
     e.contact_timeconst_steps = 5.0;
+    e.final_approach_distance_m = 0.12;  // the 0.10 m standoff and 2 cm for the plan's standoff tolerance
+    e.final_approach_speed = 0.3;
     return e;
   }
   std::string Validate() const;  // "" if valid, else a one-line reason
