@@ -130,6 +130,58 @@ TEST(ExecutionOptionsTest, ValidateNamesTheBadField) {
   EXPECT_NE(o.Validate().find("velocity_scale"), std::string::npos);
 }
 
+TEST_F(ExecutorTest, FinalApproachIsThePlansTailNearTheGrasp) {
+  Eigen::Vector3d grasp;
+  const std::vector<JointVector> plan = CanPlan(*world_, &grasp);  // via, standoff 0.10 m back, grasp
+  std::vector<JointVector> path = {world_->start_configuration()};
+  path.insert(path.end(), plan.begin(), plan.end());
+  Kinematics kin(*world_);
+  auto distance = [&](int i) {
+    kin.SetConfiguration(path[i]);
+    return (kin.FramePose(world_->FrameSite(world_->grasp_frame())).position - grasp).norm();
+  };
+  const double standoff = distance(2), via = distance(1), start = distance(0);
+  EXPECT_NEAR(standoff, 0.10, 0.002);
+  ASSERT_GT(via, 0.13);
+  ASSERT_LT(start, via);  // the start is nearer the grasp than the via
+  EXPECT_EQ(FinalApproachStart(*world_, path, 0.0), 3);              // off: only the grasp itself
+  EXPECT_EQ(FinalApproachStart(*world_, path, standoff - 1e-3), 3);  // the standoff just outside
+  EXPECT_EQ(FinalApproachStart(*world_, path, standoff + 1e-3), 2);  // standoff and grasp
+  EXPECT_EQ(FinalApproachStart(*world_, path, 0.12), 2);             // the physics sequences' distance
+  EXPECT_EQ(FinalApproachStart(*world_, path, via - 1e-3), 2);      // the via is farther
+  EXPECT_EQ(FinalApproachStart(*world_, path, start + 1e-3), 2);     // the start is near, but the via is not
+  EXPECT_EQ(FinalApproachStart(*world_, path, via + 1e-3), 0);       // everything
+  EXPECT_THROW(FinalApproachStart(*world_, {}, 0.1), std::invalid_argument);
+}
+
+TEST_F(ExecutorTest, SlowFinalApproachTakesItsOwnTimeAndStillLiftsTheCan) {
+  ExecutionOptions fast;
+  fast.hold_duration_s = 0.5;
+  ExecutionOptions slow = fast;
+  slow.final_approach_distance_m = 0.12;
+  slow.final_approach_speed = 0.3;
+  const std::vector<JointVector> plan = CanPlan(*world_);
+  const ExecutionResult a = ExecuteGrasp(*world_, plan, kCan, kOpeningM, fast);
+  const ExecutionResult b = ExecuteGrasp(*world_, plan, kCan, kOpeningM, slow);
+  EXPECT_TRUE(a.success) << a.failure_reason;
+  EXPECT_TRUE(b.success) << b.failure_reason;
+  // Only the standoff-to-grasp segment is timed anew: at 0.3 of the velocity and acceleration limits. The
+  // transit then ends at rest at the standoff, which the whole-path timing does too (rest-to-rest segments).
+  TimingLimits limits = ExecutionTimingLimits(*world_, fast);
+  const double segment_fast = TimedPath({plan[1], plan[2]}, limits).duration_s();
+  limits.max_velocity *= 0.3;
+  limits.max_acceleration *= 0.3;
+  const double segment_slow = TimedPath({plan[1], plan[2]}, limits).duration_s();
+  EXPECT_GT(segment_slow, 1.5 * segment_fast);
+  EXPECT_NEAR(b.sim_time_s - a.sim_time_s, segment_slow - segment_fast, 0.01);
+  ExecutionOptions bad;
+  bad.final_approach_speed = 0.0;
+  EXPECT_NE(bad.Validate().find("final_approach_speed"), std::string::npos);
+  bad = ExecutionOptions();
+  bad.final_approach_distance_m = -1;
+  EXPECT_NE(bad.Validate().find("final_approach_distance_m"), std::string::npos);
+}
+
 TEST_F(ExecutorTest, RejectsBadInput) {
   EXPECT_THROW(ExecuteGrasp(*world_, {}, kCan, 0.08), std::invalid_argument);
   EXPECT_THROW(ExecuteGrasp(*world_, {Via()}, "no_such_object", 0.08), std::invalid_argument);
