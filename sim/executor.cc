@@ -46,7 +46,8 @@ std::string ExecutionOptions::Validate() const {
         Check(min_height_gain_m >= 0, "min_height_gain_m must be >= 0"),
         Check(max_reported_collisions >= 0, "max_reported_collisions must be >= 0"),
         Check(contact_timeconst_steps == 0 || contact_timeconst_steps >= 2, "contact_timeconst_steps must be 0 or >= 2"),
-        Check(friction_impratio >= 1, "friction_impratio must be >= 1")})
+        Check(friction_impratio >= 1, "friction_impratio must be >= 1"),
+        Check(max_contact_depth_m >= 0, "max_contact_depth_m must be >= 0")})
     if (!e.empty()) return "ExecutionOptions: " + e;
   return "";
 }

@@ -73,6 +73,9 @@ struct ExecutionOptions {
   double friction_impratio = 50.0;       // >= 1
   // Speed only: the solver on sparse Jacobians (PhysicsSession::UseSparseJacobian); false = MuJoCo's choice.
   bool sparse_jacobian = false;
+  // Contacts deeper than this are dropped as the collision routine's error (PhysicsSession::SetMaxContactDepth:
+  // MuJoCo 2.2's box-box test threw scene 39's scissors off the table with a 0.69 m deep contact); 0 = keep all.
+  double max_contact_depth_m = 0.0;  // 0 or > 0 (the physics sequences: 0.05)
 
   std::string Validate() const;  // "" if valid, else a one-line reason
 };

@@ -113,6 +113,7 @@ GraspRun::GraspRun(const World& world, const std::string& target, const Executio
       target_body_(world.ObjectBody(target)) {
   session_.SetFingerForceLimit(options.close_force_n, options.close_overtravel_m);
   if (options.sparse_jacobian) session_.UseSparseJacobian();
+  if (options.max_contact_depth_m > 0) session_.SetMaxContactDepth(options.max_contact_depth_m);
   session_.SetFrictionImpedanceRatio(options.friction_impratio);
   if (options.contact_timeconst_steps > 0) session_.SetContactTimeConstant(options.contact_timeconst_steps * options.timestep_s);
   for (int f = 0; f < 2; ++f) finger_body_[f] = mj_name2id(world.model(), mjOBJ_BODY, world.group().finger_links[f].c_str());

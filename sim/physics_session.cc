@@ -78,8 +78,27 @@ void PhysicsSession::SetPlannedReference(const JointVector& q, const JointVector
   qd_ref_ = qd;
 }
 
+void PhysicsSession::SetMaxContactDepth(double depth_m) {
+  if (!(depth_m > 0)) throw std::invalid_argument("SetMaxContactDepth: depth_m must be > 0");
+  max_contact_depth_m_ = depth_m;
+}
+
 void PhysicsSession::Step() {
   mj_step1(model_, data_);  // positions, contacts, velocities, qfrc_bias of the current state
+  if (max_contact_depth_m_ > 0) {
+    int kept = 0;
+    for (int c = 0; c < data_->ncon; ++c)
+      if (data_->contact[c].dist >= -max_contact_depth_m_) data_->contact[kept++] = data_->contact[c];
+    if (kept < data_->ncon) {
+      dropped_contacts_ += data_->ncon - kept;
+      data_->ncon = kept;
+      // The constraints of the kept contacts, and what mj_step1 derived from them (mj_fwdPosition's last
+      // two calls; mj_fwdVelocity: constraint velocities and reference accelerations).
+      mj_makeConstraint(model_, data_);
+      mj_projectConstraint(model_, data_);
+      mj_fwdVelocity(model_, data_);
+    }
+  }
   ApplyFeedForward();
   mj_step2(model_, data_);  // actuation, constraint forces, integration
 }

@@ -53,9 +53,18 @@ class PhysicsSession {
   // round-off; 0.79x the CPU time of a pick-and-place execution (2 attempts replayed, README).
   void UseSparseJacobian();
 
+  // Drops, every step, the contacts deeper than depth_m (m, > 0) before the constraint forces are computed:
+  // MuJoCo 2.2's box-box routine sometimes returns a contact ~0.7 m deep for a thin box lying flat on the
+  // table top (scene 39's scissors, 1.5 cm thick, at the contact time constant of 10 ms: thrown off the table
+  // within 20 ms, before the robot moved). No penetration physics produces is that deep (the pressed marker
+  // sank 2.5 cm at MuJoCo's default stiffness, 1.6 mm at the sequences'). Off unless set.
+  void SetMaxContactDepth(double depth_m);
+  int dropped_contacts() const { return dropped_contacts_; }  // contacts dropped so far
+
   // Reference of the planning group: position (ctrl) and velocity (damping feed-forward).
   void SetPlannedReference(const JointVector& q, const JointVector& qd);
-  // One physics step (mj_step1, feed-forward torques, mj_step2).
+  // One physics step (mj_step1, [contacts deeper than SetMaxContactDepth dropped, constraints rebuilt],
+  // feed-forward torques, mj_step2).
   void Step();
 
   JointVector PlannedPositions() const;  // current planning-joint positions
@@ -74,6 +83,8 @@ class PhysicsSession {
   std::vector<int> robot_dofs_;                 // dofs of all actuated robot joints
   std::array<int, kDof> planned_actuator_{};    // actuator of each planning joint
   JointVector qd_ref_ = JointVector::Zero();
+  double max_contact_depth_m_ = 0.0;  // 0 = keep every contact
+  int dropped_contacts_ = 0;
 };
 
 }  // namespace switchopt

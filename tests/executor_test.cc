@@ -315,3 +315,35 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
 
 }  // namespace
 }  // namespace switchopt
+
+namespace switchopt {
+namespace {
+
+// Scene 39's scissors (two thin boxes lying flat) held still for 1 s with the robot at its start, contacts
+// 10 ms stiff as in the sequences; returns how far they moved (m) and counts the dropped contacts.
+double ScissorsDrift(double max_contact_depth_m, int* dropped) {
+  const std::unique_ptr<World> world = World::Load(39);
+  PhysicsSession session(*world, 0.002, true);
+  session.SetContactTimeConstant(0.01);
+  if (max_contact_depth_m > 0) session.SetMaxContactDepth(max_contact_depth_m);
+  session.SetPlannedReference(session.PlannedPositions(), JointVector::Zero());
+  const int adr = session.model()->jnt_qposadr[session.model()->body_jntadr[world->ObjectBody("037_scissors")]];
+  const Eigen::Vector3d p0(session.data()->qpos + adr);
+  while (session.time_s() < 1.0) session.Step();
+  *dropped = session.dropped_contacts();
+  return (Eigen::Vector3d(session.data()->qpos + adr) - p0).norm();
+}
+
+TEST(PhysicsSessionTest, DroppingImpossiblyDeepContactsKeepsFlatScissorsOnTheTable) {
+  int dropped = 0;
+  // MuJoCo 2.2's box-box contact of the scissors' handle on the table top once reads 0.69 m deep: thrown off.
+  EXPECT_GT(ScissorsDrift(0.0, &dropped), 0.1);
+  EXPECT_EQ(dropped, 0);
+  EXPECT_LT(ScissorsDrift(0.05, &dropped), 1e-3);
+  EXPECT_GT(dropped, 0);
+  EXPECT_THROW(PhysicsSession(*std::unique_ptr<World>(World::Load(39)), 0.002, true).SetMaxContactDepth(0.0),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace switchopt

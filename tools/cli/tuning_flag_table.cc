@@ -112,6 +112,8 @@ std::vector<TuningFlag> BuildTable() {
            "every contact's time constant in physics timesteps (0 = MuJoCo's 0.02 s, else >= 2; smaller is stiffer)"),
       Real("friction-impratio", OPTION(pick_and_place.execution.friction_impratio), 1.0, 1000.0, "R",
            "friction impedance ratio (MuJoCo's impratio; larger: less creep of a held object through the pads)"),
+      Real("max-contact-depth", OPTION(pick_and_place.execution.max_contact_depth_m), 0.0, 1.0, "D",
+           "contacts deeper than this are dropped as MuJoCo's collision error, m (0: keep all)"),
       Real("final-approach-distance", OPTION(pick_and_place.execution.final_approach_distance_m), 0.0, 1.0, "D",
            "the approach's tail with the grasping frame this near its grasp position runs slower, m (0: off)"),
       Real("final-approach-speed", OPTION(pick_and_place.execution.final_approach_speed), 1e-3, 1.0, "S",
