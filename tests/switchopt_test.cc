@@ -303,6 +303,24 @@ TEST_F(TrialTest, UnknownObjectIsAnInvalidArgument) {
   EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
 }
 
+// Scene 130's gelatin box (0.028 m thick, opening 0.036 m) with the default problem: the fingers, ~0.1 m
+// long, straddle the box from early in the approach, so they must be fully open by then. With the fingers
+// opening over two waypoints (finger_open_waypoints = 2) this trial's path crossed the box in the middle
+// of the second approach segment and failed (best merit 0.021, not collision free).
+TEST(FingerScheduleTrialTest, FingersOpenBeforeTheyStraddleAFlatBox) {
+  World world(LoadRobotDescription(DefaultUrdfPath()), ScenePath(130), Arm::kRight);
+  world.SetQueryDistance(ProblemOptions{}.query_distance_m);
+  TrialOptions o;
+  o.scene = 130;
+  o.object = "009_gelatin_box";
+  o.method = "switchopt";
+  o.seed = 0;
+  o.threads = 1;
+  const TrialResult r = RunTrial(world, o);
+  EXPECT_TRUE(r.collision_free) << r.first_collision;
+  EXPECT_TRUE(r.success) << "best merit " << r.best_merit;
+}
+
 TEST(TrialWithoutGraspTest, ObjectWithoutHoldableGraspNamesTheGeometricReason) {
   // A 0.2 m cube: every closing width exceeds the 0.09 m opening.
   const World world(LoadRobotDescription(DefaultUrdfPath()),

@@ -23,7 +23,8 @@ struct GraspTarget {
 // Each finger's scheduled travel (m) at waypoint i: closed up to the standoff waypoint (paper: "held near
 // closed during approach"), then interpolated to opening_m / 2 over finger_open_waypoints waypoints and
 // held open for the rest of the approach. Opening over the whole standoff-to-grasp stretch instead left
-// half-open fingers sweeping into the object (the drill's battery, scene 10).
+// half-open fingers sweeping into the object (the drill's battery, scene 10), and so did opening over 2
+// waypoints for objects nearly as wide as the opening (ProblemOptions::finger_open_waypoints).
 double FingerSchedule(const ProblemOptions& options, double opening_m, int waypoint);
 
 // Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule.
