@@ -303,10 +303,28 @@ TEST_F(TrialTest, UnknownObjectIsAnInvalidArgument) {
   EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
 }
 
-// Scene 130's gelatin box (0.028 m thick, opening 0.036 m) with the default problem: the fingers, ~0.1 m
-// long, straddle the box from early in the approach, so they must be fully open by then. With the fingers
-// opening over two waypoints (finger_open_waypoints = 2) this trial's path crossed the box in the middle
-// of the second approach segment and failed (best merit 0.021, not collision free).
+TEST(WaypointBounds, FingersMayOpenAheadOfTheirScheduleOnlyWhileOpening) {
+  const ProblemOptions o;
+  const std::unique_ptr<World> world = World::Load(10);
+  const double opening = 0.04, tol = o.finger_tolerance_m;
+  JointVector lo, hi;
+  const int sw = o.standoff_waypoint();
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, sw, &lo, &hi);
+  EXPECT_NEAR(hi[kFingerIndex0], tol, 1e-12) << "closed at the standoff";
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, sw + 1, &lo, &hi);
+  EXPECT_NEAR(lo[kFingerIndex0], FingerSchedule(o, opening, sw + 1) - tol, 1e-12);
+  EXPECT_NEAR(hi[kFingerIndex0], 0.5 * opening + tol, 1e-12) << "opening: up to the grasp's opening";
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, o.num_waypoints - 1, &lo, &hi);
+  EXPECT_NEAR(lo[kFingerIndex0], 0.5 * opening - tol, 1e-12);
+  EXPECT_NEAR(hi[kFingerIndex0], 0.5 * opening + tol, 1e-12);
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, 3, &lo, &hi);
+  EXPECT_NEAR(hi[kFingerIndex0], tol, 1e-12) << "closed in the transit";
+}
+
+// Scene 130's gelatin box (opening 0.036 m) with the default problem: the fingers, ~0.1 m long, straddle
+// the box from early in the approach, while they are still opening. With the fingers held on their
+// schedule there (WaypointBounds without the opening allowance) this trial's path crossed the box in the
+// middle of the second approach segment and failed (best merit 0.021, not collision free).
 TEST(FingerScheduleTrialTest, FingersOpenBeforeTheyStraddleAFlatBox) {
   World world(LoadRobotDescription(DefaultUrdfPath()), ScenePath(130), Arm::kRight);
   world.SetQueryDistance(ProblemOptions{}.query_distance_m);

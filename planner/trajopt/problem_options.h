@@ -26,13 +26,9 @@ struct ProblemOptions {
   double w_standoff_pos = 100.0; // eq. 6
   double w_standoff_rot = 4.0;
 
-  double finger_tolerance_m = 0.002;  // fingers stay within this of their schedule (closed, then opening)
-  // Waypoints after the standoff over which the fingers open: 1 = fully open at the first one, while the
-  // gripper is still farthest from the object. The fingers are ~0.1 m long, as long as the standoff, so
-  // an object is already between them early in the approach: with 2, the fingers were 3/4 open in the
-  // middle of the second approach segment, and the path check found them in the target there (4 of the
-  // sequences' planning failures, README "Defaults").
-  int finger_open_waypoints = 1;
+  double finger_tolerance_m = 0.002;  // fingers stay within this of their schedule (closed, then opening;
+                                      // while opening they may also be ahead of it: WaypointBounds)
+  int finger_open_waypoints = 2;      // waypoints after the standoff over which the fingers open
 
   CollisionMargins margins;           // required clearances (sim/collision_query.h)
   // Pairs farther than this are not linearized. 2.5 cm = the 1 cm margin + a 1.5 cm buffer (TrajOpt's

@@ -18,9 +18,14 @@ void WaypointBounds(const ProblemOptions& options, const JointVector& lower_limi
   *lower = lower_limits;
   *upper = upper_limits;
   const double f = FingerSchedule(options, opening_m, waypoint);
+  // While they open, the fingers may open ahead of the schedule, up to the grasp's opening: the ~0.1 m
+  // fingers straddle the target early in the approach, and opening wider is the only local move that
+  // clears both sides of it at once (the arm's moves bring one finger nearer as the other clears).
+  const bool opening = waypoint > options.standoff_waypoint() && f < 0.5 * opening_m;
+  const double most = opening ? 0.5 * opening_m : f;
   for (int k = kFingerIndex0; k < kDof; ++k) {
     (*lower)[k] = std::max(lower_limits[k], f - options.finger_tolerance_m);
-    (*upper)[k] = std::min(upper_limits[k], f + options.finger_tolerance_m);
+    (*upper)[k] = std::min(upper_limits[k], most + options.finger_tolerance_m);
   }
 }
 

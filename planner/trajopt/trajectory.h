@@ -23,11 +23,12 @@ struct GraspTarget {
 // Each finger's scheduled travel (m) at waypoint i: closed up to the standoff waypoint (paper: "held near
 // closed during approach"), then interpolated to opening_m / 2 over finger_open_waypoints waypoints and
 // held open for the rest of the approach. Opening over the whole standoff-to-grasp stretch instead left
-// half-open fingers sweeping into the object (the drill's battery, scene 10), and so did opening over 2
-// waypoints for objects nearly as wide as the opening (ProblemOptions::finger_open_waypoints).
+// half-open fingers sweeping into the object (the drill's battery, scene 10).
 double FingerSchedule(const ProblemOptions& options, double opening_m, int waypoint);
 
-// Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule.
+// Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule;
+// at the waypoints where they are still opening, up to the grasp's opening / 2 (+ the tolerance) too: the
+// optimizer may open them early where half-open fingers would touch the target.
 void WaypointBounds(const ProblemOptions& options, const JointVector& lower_limits, const JointVector& upper_limits,
                     double opening_m, int waypoint, JointVector* lower, JointVector* upper);
 
