@@ -202,13 +202,12 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
 
 // The solve summary accounts for every SQP step of a trial and survives result.json.
 TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
-  // Its termination is the SQP's own when no path repair ran (a repair solves again): the first of a few
-  // seeds that needs none (which seeds do depends on the scene and gripper data, not on the summary).
-  TrialResult single;
-  for (int seed = 0; seed < 8; ++seed) {
-    single = RunTrial(*world_, Small("single", seed));
-    if (single.termination.find("+repair") == std::string::npos) break;
-  }
+  // Its termination is the SQP's own when no path repair ran (a repair solves again): repairs are off
+  // here (which seeds need one depends on the scene, the gripper data and the problem, not on the summary;
+  // since the fingers may open ahead of their schedule, seeds 0-15 of this one all did).
+  TrialOptions no_repair = Small("single", 0);
+  no_repair.repair_rounds = 0;
+  const TrialResult single = RunTrial(*world_, no_repair);
   const SqpStatistics& c = single.solve.statistics;
   // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
   EXPECT_EQ(c.steps, single.iterations);
