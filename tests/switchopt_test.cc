@@ -320,7 +320,7 @@ TEST(WaypointBounds, FingersMayOpenAheadOfTheirScheduleOnlyWhileOpening) {
   EXPECT_NEAR(hi[kFingerIndex0], tol, 1e-12) << "closed in the transit";
 }
 
-// Scene 130's gelatin box (opening 0.036 m) with the default problem: the fingers, ~0.1 m long, straddle
+// Scene 130's gelatin box with the default problem: the fingers, ~0.1 m long, straddle
 // the box from early in the approach, while they are still opening. With the fingers held on their
 // schedule there (WaypointBounds without the opening allowance) this trial's path crossed the box in the
 // middle of the second approach segment and failed (best merit 0.021, not collision free).
