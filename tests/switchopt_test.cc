@@ -202,13 +202,12 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
 
 // The solve summary accounts for every SQP step of a trial and survives result.json.
 TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
-  // Its termination is the SQP's own when no path repair ran (a repair solves again): the first of a few
-  // seeds that needs none (which seeds do depends on the scene and gripper data, not on the summary).
-  TrialResult single;
-  for (int seed = 0; seed < 8; ++seed) {
-    single = RunTrial(*world_, Small("single", seed));
-    if (single.termination.find("+repair") == std::string::npos) break;
-  }
+  // Its termination is the SQP's own when no path repair ran (a repair solves again): repairs are off
+  // here (which seeds need one depends on the scene, the gripper data and the problem, not on the summary;
+  // since the fingers may open ahead of their schedule, seeds 0-15 of this one all did).
+  TrialOptions no_repair = Small("single", 0);
+  no_repair.repair_rounds = 0;
+  const TrialResult single = RunTrial(*world_, no_repair);
   const SqpStatistics& c = single.solve.statistics;
   // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
   EXPECT_EQ(c.steps, single.iterations);
@@ -301,6 +300,42 @@ TEST_F(TrialTest, UnknownObjectIsAnInvalidArgument) {
   EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
   o = Small("bogus-method", 0);
   EXPECT_THROW(RunTrial(*world_, o), std::invalid_argument);
+}
+
+TEST(WaypointBounds, FingersMayOpenAheadOfTheirScheduleOnlyWhileOpening) {
+  const ProblemOptions o;
+  const std::unique_ptr<World> world = World::Load(10);
+  const double opening = 0.04, tol = o.finger_tolerance_m;
+  JointVector lo, hi;
+  const int sw = o.standoff_waypoint();
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, sw, &lo, &hi);
+  EXPECT_NEAR(hi[kFingerIndex0], tol, 1e-12) << "closed at the standoff";
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, sw + 1, &lo, &hi);
+  EXPECT_NEAR(lo[kFingerIndex0], FingerSchedule(o, opening, sw + 1) - tol, 1e-12);
+  EXPECT_NEAR(hi[kFingerIndex0], 0.5 * opening + tol, 1e-12) << "opening: up to the grasp's opening";
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, o.num_waypoints - 1, &lo, &hi);
+  EXPECT_NEAR(lo[kFingerIndex0], 0.5 * opening - tol, 1e-12);
+  EXPECT_NEAR(hi[kFingerIndex0], 0.5 * opening + tol, 1e-12);
+  WaypointBounds(o, world->lower_limits(), world->upper_limits(), opening, 3, &lo, &hi);
+  EXPECT_NEAR(hi[kFingerIndex0], tol, 1e-12) << "closed in the transit";
+}
+
+// Scene 130's gelatin box with the default problem: the fingers, ~0.1 m long, straddle
+// the box from early in the approach, while they are still opening. With the fingers held on their
+// schedule there (WaypointBounds without the opening allowance) this trial's path crossed the box in the
+// middle of the second approach segment and failed (best merit 0.021, not collision free).
+TEST(FingerScheduleTrialTest, FingersOpenBeforeTheyStraddleAFlatBox) {
+  World world(LoadRobotDescription(DefaultUrdfPath()), ScenePath(130), Arm::kRight);
+  world.SetQueryDistance(ProblemOptions{}.query_distance_m);
+  TrialOptions o;
+  o.scene = 130;
+  o.object = "009_gelatin_box";
+  o.method = "switchopt";
+  o.seed = 0;
+  o.threads = 1;
+  const TrialResult r = RunTrial(world, o);
+  EXPECT_TRUE(r.collision_free) << r.first_collision;
+  EXPECT_TRUE(r.success) << "best merit " << r.best_merit;
 }
 
 TEST(TrialWithoutGraspTest, ObjectWithoutHoldableGraspNamesTheGeometricReason) {

@@ -26,7 +26,8 @@ struct ProblemOptions {
   double w_standoff_pos = 100.0; // eq. 6
   double w_standoff_rot = 4.0;
 
-  double finger_tolerance_m = 0.002;  // fingers stay within this of their schedule (closed, then opening)
+  double finger_tolerance_m = 0.002;  // fingers stay within this of their schedule (closed, then opening;
+                                      // while opening they may also be ahead of it: WaypointBounds)
   int finger_open_waypoints = 2;      // waypoints after the standoff over which the fingers open
 
   CollisionMargins margins;           // required clearances (sim/collision_query.h)

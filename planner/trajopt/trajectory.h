@@ -26,7 +26,9 @@ struct GraspTarget {
 // half-open fingers sweeping into the object (the drill's battery, scene 10).
 double FingerSchedule(const ProblemOptions& options, double opening_m, int waypoint);
 
-// Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule.
+// Per-waypoint box bounds: joint limits, with the fingers held within finger_tolerance_m of their schedule;
+// at the waypoints where they are still opening, up to the grasp's opening / 2 (+ the tolerance) too: the
+// optimizer may open them early where half-open fingers would touch the target.
 void WaypointBounds(const ProblemOptions& options, const JointVector& lower_limits, const JointVector& upper_limits,
                     double opening_m, int waypoint, JointVector* lower, JointVector* upper);
 
