@@ -60,14 +60,29 @@ JointVector CarryToDropOff(GraspRun& run, const World& world, const std::string&
   return run.RunPhase("swing", swing.duration_s(), PathReference(swing));
 }
 
-// The grasping frame's approach axis (its +x, the axis the standoff is taken along) in the world at q.
-Eigen::Vector3d ApproachAxis(const World& world, const JointVector& q) {
+// The grasping frame's axes in the world at q (columns: approach, closing, pad width).
+Eigen::Matrix3d FrameRotation(const World& world, const JointVector& q) {
   Kinematics kin(world);
   kin.SetConfiguration(q);
-  return kin.FramePose(world.FrameSite(world.grasp_frame())).rotation.toRotationMatrix().col(0);
+  return kin.FramePose(world.FrameSite(world.grasp_frame())).rotation.toRotationMatrix();
 }
 
+// The grasping frame's approach axis (its +x, the axis the standoff is taken along) in the world at q.
+Eigen::Vector3d ApproachAxis(const World& world, const JointVector& q) { return FrameRotation(world, q).col(0); }
+
 }  // namespace
+
+Eigen::AngleAxisd ReleaseRoll(const Eigen::Matrix3d& frame, double max_roll_deg) {
+  const Eigen::Vector3d approach = frame.col(0), closing = frame.col(1), width = frame.col(2);
+  // Turning by a about approach takes closing to cos(a) closing + sin(a) width; its world z is 0 at
+  // a = atan2(-closing.z, width.z), taken in (-90, 90] deg (the smaller of the two turns).
+  double a = std::atan2(-closing.z(), width.z());
+  if (a > kPi / 2) a -= kPi;
+  if (a <= -kPi / 2) a += kPi;
+  const double cap = max_roll_deg * kPi / 180.0;
+  a = std::clamp(a, -cap, cap);
+  return Eigen::AngleAxisd(a, approach.normalized());
+}
 
 Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg) {
   const Eigen::Vector3d down(0, 0, -1);
@@ -85,6 +100,14 @@ namespace {
 JointVector Release(GraspRun& run, const World& world, const std::string& target, JointVector q,
                     const PickAndPlaceOptions& options) {
   q = run.RunPhase("release", options.release_open_s, FingerRampReference(q, kMaxFingerOpeningM / 2, options.release_open_s));
+  if (options.release_roll_deg > 0) {
+    const Eigen::AngleAxisd roll = ReleaseRoll(FrameRotation(world, q), options.release_roll_deg);
+    if (std::abs(roll.angle()) > 1e-3) {
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(roll.angle()) / (5 * kPi / 180))));  // 5 deg waypoints
+      const TimedPath turn(CartesianWaypoints(world, target, q, Eigen::Vector3d::Zero(), steps, roll), run.Limits());
+      q = run.RunPhase("release", turn.duration_s(), PathReference(turn));
+    }
+  }
   const Eigen::AngleAxisd tilt = ReleaseTilt(ApproachAxis(world, q), options.release_tilt_deg);
   if (tilt.angle() > 0) {
     const int steps = std::max(1, static_cast<int>(std::ceil(tilt.angle() / (5 * kPi / 180))));  // 5 deg waypoints
@@ -112,6 +135,7 @@ std::string PickAndPlaceOptions::Validate() const {
         Check(carry_max_acceleration > 0, "carry_max_acceleration must be > 0"),
         Check(release_retreat_m >= 0 && release_retreat_m <= 0.3, "release_retreat_m must be in [0, 0.3] m"),
         Check(release_tilt_deg >= 0 && release_tilt_deg <= 90, "release_tilt_deg must be in [0, 90]"),
+        Check(release_roll_deg >= 0 && release_roll_deg <= 90, "release_roll_deg must be in [0, 90]"),
         Check(release_open_s > 0, "release_open_s must be > 0"),
         Check(release_settle_s >= 0.2, "release_settle_s must be >= 0.2 s")})
     if (!e.empty()) return "PickAndPlaceOptions: " + e;

@@ -50,6 +50,12 @@ struct PickAndPlaceOptions {
   // of a finger (the drill's motor over a finger, the grip of a side grasp) slides off the fingertips
   // instead of riding back with the retreat. 0 = no tilt.
   double release_tilt_deg = 60.0;       // in [0, 90]
+  // Before the tilt, the open hand rolls about its approach axis (by the smaller turn, at most this far)
+  // until its closing axis is horizontal: a hand whose fingers are stacked one above the other leaves the
+  // object lying on the lower finger when it opens, and the tilt then wedges it diagonally between both
+  // fingers (the drill's motor on the lower, its chuck against the upper); rolled, the lower finger swings
+  // out from under it. 0 = no roll.
+  double release_roll_deg = 90.0;       // in [0, 90]
   double release_settle_s = 1.5;  // settling after the fingers opened (s), >= 0.2: a dropped object lands
 
   // SceneReplica's grasp phases on the TIAGo++: the +0.25 m lift; object and table contacts 5 timesteps
@@ -90,6 +96,11 @@ std::vector<ObjectPose> ObjectPoses(const World& world, const std::vector<double
 
 // Whether a world point lies above the footprint of the table top (the highest box of body "table"), in x, y.
 bool OverTableTop(const World& world, const std::array<double, 3>& p_world);
+
+// The release's roll of the open hand about its approach axis (frame: the grasping frame's axes in the world,
+// columns approach, closing, pad width): the smaller turn, capped at max_roll_deg, that makes the closing
+// axis horizontal; angle 0 when it already is.
+Eigen::AngleAxisd ReleaseRoll(const Eigen::Matrix3d& frame, double max_roll_deg);
 
 // The release's turn of the open hand: about the horizontal axis approach x down, by tilt_deg or the angle
 // from `approach` (world unit vector) to straight down if that is less; angle 0 for a hand pointing down.

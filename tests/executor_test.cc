@@ -291,6 +291,24 @@ TEST(PickAndPlaceTest, ReleaseTiltTurnsTheApproachTowardStraightDownAndNoFurther
   EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 60.0);
 }
 
+TEST(PickAndPlaceTest, ReleaseRollMakesTheClosingAxisHorizontalByTheSmallerTurn) {
+  // A hand with its fingers stacked one above the other: approach +x, closing axis 30 deg off vertical.
+  const double c = 30 * M_PI / 180;
+  Eigen::Matrix3d frame;
+  frame.col(0) = Eigen::Vector3d::UnitX();
+  frame.col(1) = Eigen::Vector3d(0, std::sin(c), std::cos(c));
+  frame.col(2) = frame.col(0).cross(frame.col(1));
+  const Eigen::AngleAxisd r = ReleaseRoll(frame, 90);
+  EXPECT_NEAR(((r * frame.col(1)).z()), 0, 1e-12);               // closing axis now horizontal
+  EXPECT_NEAR(std::abs(r.angle()), 60 * M_PI / 180, 1e-12);      // the smaller of the 60 / 120 deg turns
+  EXPECT_NEAR((r * frame.col(0) - frame.col(0)).norm(), 0, 1e-12);  // about the approach axis
+  // Capped; and a hand whose closing axis is already horizontal does not roll.
+  EXPECT_NEAR(std::abs(ReleaseRoll(frame, 20).angle()), 20 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(ReleaseRoll(Eigen::Matrix3d::Identity(), 90).angle(), 0, 1e-12);
+  EXPECT_EQ(ReleaseRoll(frame, 0).angle(), 0.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_roll_deg, 90.0);
+}
+
 TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   EXPECT_EQ(PickAndPlaceOptions{}.Validate(), "");
   PickAndPlaceOptions o;
@@ -311,6 +329,9 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   o = {};
   o.release_tilt_deg = 95;
   EXPECT_NE(o.Validate().find("release_tilt_deg"), std::string::npos);
+  o = {};
+  o.release_roll_deg = -1;
+  EXPECT_NE(o.Validate().find("release_roll_deg"), std::string::npos);
 }
 
 }  // namespace

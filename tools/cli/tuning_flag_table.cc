@@ -132,6 +132,8 @@ std::vector<TuningFlag> BuildTable() {
            "after opening, the gripper backs off this far along its approach axis, m"),
       Real("release-tilt-deg", OPTION(pick_and_place.release_tilt_deg), 0.0, 90.0, "A",
            "after opening, the hand's approach axis turns this far toward straight down before the retreat, deg"),
+      Real("release-roll-deg", OPTION(pick_and_place.release_roll_deg), 0.0, 90.0, "A",
+           "after opening, the hand rolls about its approach axis (at most this far) until its closing axis is horizontal, deg"),
       Real("release-settle-s", OPTION(pick_and_place.release_settle_s), 0.2, 60.0, "T", "settling after the release, s"),
       Switch("sparse-jacobian", OPTION(pick_and_place.execution.sparse_jacobian),
              "1: physics on sparse Jacobians (~0.8x CPU, other round-off); 0: MuJoCo's dense choice"),
