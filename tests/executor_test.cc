@@ -302,6 +302,13 @@ TEST(PickAndPlaceTest, ReleaseRollMakesTheClosingAxisHorizontalByTheSmallerTurn)
   EXPECT_NEAR(((r * frame.col(1)).z()), 0, 1e-12);               // closing axis now horizontal
   EXPECT_NEAR(std::abs(r.angle()), 60 * M_PI / 180, 1e-12);      // the smaller of the 60 / 120 deg turns
   EXPECT_NEAR((r * frame.col(0) - frame.col(0)).norm(), 0, 1e-12);  // about the approach axis
+  // The same hand turned 180 deg about its approach (closing and width axes reversed): again 60 deg, not 120.
+  Eigen::Matrix3d flipped = frame;
+  flipped.col(1) = -frame.col(1);
+  flipped.col(2) = -frame.col(2);
+  const Eigen::AngleAxisd f = ReleaseRoll(flipped, 90);
+  EXPECT_NEAR(((f * flipped.col(1)).z()), 0, 1e-12);
+  EXPECT_NEAR(std::abs(f.angle()), 60 * M_PI / 180, 1e-12);
   // Capped; and a hand whose closing axis is already horizontal does not roll.
   EXPECT_NEAR(std::abs(ReleaseRoll(frame, 20).angle()), 20 * M_PI / 180, 1e-12);
   EXPECT_NEAR(ReleaseRoll(Eigen::Matrix3d::Identity(), 90).angle(), 0, 1e-12);
