@@ -9,7 +9,8 @@
 //              that joint's axis, toward the arm's own side (right arm to -y, left arm to +y); the Fetch's
 //              pan goes to the absolute angle +-60 deg, where 0 points straight ahead, which is the same
 //              place for a pan joint at the arm's root. Clamped to the joint's limits;
-//   "release": the fingers open fully, the open hand turns its approach axis release_tilt_deg toward
+//   "release": the fingers open fully, the open hand rolls about its approach axis until its closing axis is
+//              horizontal (ReleaseRoll, at most release_roll_deg), turns its approach axis release_tilt_deg toward
 //              straight down (ReleaseTilt), the grasping frame backs off release_retreat_m along its
 //              approach axis, and everything settles for release_settle_s (also after a failed grasp, so
 //              that the scene left behind is at rest).
@@ -48,8 +49,10 @@ struct PickAndPlaceOptions {
   // Before the retreat, the open hand turns its approach axis this far toward straight down (no further than
   // down; a top-down grasp does not turn), about the horizontal axis across it: an object left resting on top
   // of a finger (the drill's motor over a finger, the grip of a side grasp) slides off the fingertips
-  // instead of riding back with the retreat. 0 = no tilt.
-  double release_tilt_deg = 60.0;       // in [0, 90]
+  // instead of riding back with the retreat; 90 (fingers straight down) rather than 60: at 60 a finger in
+  // the crotch under a drill's motor still held it up, and the retreat, then 60 deg upward, lifted it along.
+  // 0 = no tilt.
+  double release_tilt_deg = 90.0;       // in [0, 90]
   // Before the tilt, the open hand rolls about its approach axis (by the smaller turn, at most this far)
   // until its closing axis is horizontal: a hand whose fingers are stacked one above the other leaves the
   // object lying on the lower finger when it opens, and the tilt then wedges it diagonally between both

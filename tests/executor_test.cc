@@ -288,7 +288,7 @@ TEST(PickAndPlaceTest, ReleaseTiltTurnsTheApproachTowardStraightDownAndNoFurther
   // A top-down grasp does not turn; neither does a tilt of 0.
   EXPECT_EQ(ReleaseTilt(down, 60).angle(), 0.0);
   EXPECT_EQ(ReleaseTilt(side, 0).angle(), 0.0);
-  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 60.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 90.0);
 }
 
 TEST(PickAndPlaceTest, ReleaseRollMakesTheClosingAxisHorizontalByTheSmallerTurn) {
