@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "sim/executor.h"
@@ -371,6 +373,44 @@ TEST(PhysicsSessionTest, DroppingImpossiblyDeepContactsKeepsFlatScissorsOnTheTab
   EXPECT_GT(dropped, 0);
   EXPECT_THROW(PhysicsSession(*std::unique_ptr<World>(World::Load(39)), 0.002, true).SetMaxContactDepth(0.0),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace switchopt
+
+namespace switchopt {
+namespace {
+
+// A recorded plan (tests/data/release_drill_104.txt): one waypoint per line, '#' lines are comments.
+std::vector<JointVector> ReadPlan(const std::string& name) {
+  std::ifstream in(std::string(SWITCHOPT_DATA_DIR) + "/tests/data/" + name);
+  std::vector<JointVector> plan;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    JointVector q;
+    for (int i = 0; i < kDof; ++i) s >> q[i];
+    plan.push_back(q);
+  }
+  return plan;
+}
+
+// Scene 104's drill held across its handle from the side, the upper finger in the crotch under its motor
+// (the all-20 run's attempt 104/random/1): with the fingers tilted 60 deg the finger still holds the motor
+// up and the retreat lifts the drill along; tilted straight down it lets go. Fails when the release does
+// not tilt the hand to straight down.
+TEST(PickAndPlaceTest, DrillHungOnAFingerFallsOffWhenTheFingersTurnStraightDown) {
+  const std::unique_ptr<World> world = World::Load(104, Arm::kRight);
+  const std::vector<JointVector> plan = ReadPlan("release_drill_104.txt");
+  ASSERT_EQ(plan.size(), 30u);
+  const PickAndPlaceResult placed = ExecutePickAndPlace(*world, plan, "035_power_drill", 0.054);
+  EXPECT_TRUE(placed.held_after_lift);
+  EXPECT_TRUE(placed.released_at_drop_off) << placed.failure_reason;
+  PickAndPlaceOptions sixty;
+  sixty.release_tilt_deg = 60;
+  const PickAndPlaceResult hung = ExecutePickAndPlace(*world, plan, "035_power_drill", 0.054, sixty);
+  EXPECT_TRUE(hung.held_after_lift);
+  EXPECT_EQ(hung.failure_reason, "still touching a finger after the release");
 }
 
 }  // namespace
