@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "sim/executor.h"
@@ -288,7 +290,32 @@ TEST(PickAndPlaceTest, ReleaseTiltTurnsTheApproachTowardStraightDownAndNoFurther
   // A top-down grasp does not turn; neither does a tilt of 0.
   EXPECT_EQ(ReleaseTilt(down, 60).angle(), 0.0);
   EXPECT_EQ(ReleaseTilt(side, 0).angle(), 0.0);
-  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 60.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_tilt_deg, 90.0);
+}
+
+TEST(PickAndPlaceTest, ReleaseRollMakesTheClosingAxisHorizontalByTheSmallerTurn) {
+  // A hand with its fingers stacked one above the other: approach +x, closing axis 30 deg off vertical.
+  const double c = 30 * M_PI / 180;
+  Eigen::Matrix3d frame;
+  frame.col(0) = Eigen::Vector3d::UnitX();
+  frame.col(1) = Eigen::Vector3d(0, std::sin(c), std::cos(c));
+  frame.col(2) = frame.col(0).cross(frame.col(1));
+  const Eigen::AngleAxisd r = ReleaseRoll(frame, 90);
+  EXPECT_NEAR(((r * frame.col(1)).z()), 0, 1e-12);               // closing axis now horizontal
+  EXPECT_NEAR(std::abs(r.angle()), 60 * M_PI / 180, 1e-12);      // the smaller of the 60 / 120 deg turns
+  EXPECT_NEAR((r * frame.col(0) - frame.col(0)).norm(), 0, 1e-12);  // about the approach axis
+  // The same hand turned 180 deg about its approach (closing and width axes reversed): again 60 deg, not 120.
+  Eigen::Matrix3d flipped = frame;
+  flipped.col(1) = -frame.col(1);
+  flipped.col(2) = -frame.col(2);
+  const Eigen::AngleAxisd f = ReleaseRoll(flipped, 90);
+  EXPECT_NEAR(((f * flipped.col(1)).z()), 0, 1e-12);
+  EXPECT_NEAR(std::abs(f.angle()), 60 * M_PI / 180, 1e-12);
+  // Capped; and a hand whose closing axis is already horizontal does not roll.
+  EXPECT_NEAR(std::abs(ReleaseRoll(frame, 20).angle()), 20 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(ReleaseRoll(Eigen::Matrix3d::Identity(), 90).angle(), 0, 1e-12);
+  EXPECT_EQ(ReleaseRoll(frame, 0).angle(), 0.0);
+  EXPECT_EQ(PickAndPlaceOptions{}.release_roll_deg, 90.0);
 }
 
 TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
@@ -311,6 +338,9 @@ TEST(PickAndPlaceOptionsTest, ValidateNamesTheBadPhysicsSetting) {
   o = {};
   o.release_tilt_deg = 95;
   EXPECT_NE(o.Validate().find("release_tilt_deg"), std::string::npos);
+  o = {};
+  o.release_roll_deg = -1;
+  EXPECT_NE(o.Validate().find("release_roll_deg"), std::string::npos);
 }
 
 }  // namespace
@@ -343,6 +373,44 @@ TEST(PhysicsSessionTest, DroppingImpossiblyDeepContactsKeepsFlatScissorsOnTheTab
   EXPECT_GT(dropped, 0);
   EXPECT_THROW(PhysicsSession(*std::unique_ptr<World>(World::Load(39)), 0.002, true).SetMaxContactDepth(0.0),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace switchopt
+
+namespace switchopt {
+namespace {
+
+// A recorded plan (tests/data/release_drill_104.txt): one waypoint per line, '#' lines are comments.
+std::vector<JointVector> ReadPlan(const std::string& name) {
+  std::ifstream in(std::string(SWITCHOPT_DATA_DIR) + "/tests/data/" + name);
+  std::vector<JointVector> plan;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    JointVector q;
+    for (int i = 0; i < kDof; ++i) s >> q[i];
+    plan.push_back(q);
+  }
+  return plan;
+}
+
+// Scene 104's drill held across its handle from the side, the upper finger in the crotch under its motor
+// (the all-20 run's attempt 104/random/1): with the fingers tilted 60 deg the finger still holds the motor
+// up and the retreat lifts the drill along; tilted straight down it lets go. Fails when the release does
+// not tilt the hand to straight down.
+TEST(PickAndPlaceTest, DrillHungOnAFingerFallsOffWhenTheFingersTurnStraightDown) {
+  const std::unique_ptr<World> world = World::Load(104, Arm::kRight);
+  const std::vector<JointVector> plan = ReadPlan("release_drill_104.txt");
+  ASSERT_EQ(plan.size(), 30u);
+  const PickAndPlaceResult placed = ExecutePickAndPlace(*world, plan, "035_power_drill", 0.054);
+  EXPECT_TRUE(placed.held_after_lift);
+  EXPECT_TRUE(placed.released_at_drop_off) << placed.failure_reason;
+  PickAndPlaceOptions sixty;
+  sixty.release_tilt_deg = 60;
+  const PickAndPlaceResult hung = ExecutePickAndPlace(*world, plan, "035_power_drill", 0.054, sixty);
+  EXPECT_TRUE(hung.held_after_lift);
+  EXPECT_EQ(hung.failure_reason, "still touching a finger after the release");
 }
 
 }  // namespace
