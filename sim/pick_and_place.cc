@@ -94,26 +94,28 @@ Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg) 
 
 namespace {
 
-// "release": fingers fully open; the fingers tilt down (ReleaseTilt), so that an object left resting on a
-// finger (a drill's motor over the top finger, a mug's handle) slides off its end; then the grasping frame
-// backs off along its approach axis; returns the final reference.
+// Turns the grasping frame about its origin by `turn`, in 5 deg waypoints, as one "release" phase; returns
+// the final reference.
+JointVector TurnHand(GraspRun& run, const World& world, const std::string& target, const JointVector& q,
+                     const Eigen::AngleAxisd& turn) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn.angle()) / (5 * kPi / 180))));
+  const TimedPath path(CartesianWaypoints(world, target, q, Eigen::Vector3d::Zero(), steps, turn), run.Limits());
+  return run.RunPhase("release", path.duration_s(), PathReference(path));
+}
+
+// "release": fingers fully open; the hand rolls until its fingers are side by side (ReleaseRoll), then the
+// fingers tilt down (ReleaseTilt), so that an object left resting on a finger (a drill's motor over the top
+// finger, a mug's handle) slides off its end; then the grasping frame backs off along its approach axis;
+// returns the final reference.
 JointVector Release(GraspRun& run, const World& world, const std::string& target, JointVector q,
                     const PickAndPlaceOptions& options) {
   q = run.RunPhase("release", options.release_open_s, FingerRampReference(q, kMaxFingerOpeningM / 2, options.release_open_s));
   if (options.release_roll_deg > 0) {
     const Eigen::AngleAxisd roll = ReleaseRoll(FrameRotation(world, q), options.release_roll_deg);
-    if (std::abs(roll.angle()) > 1e-3) {
-      const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(roll.angle()) / (5 * kPi / 180))));  // 5 deg waypoints
-      const TimedPath turn(CartesianWaypoints(world, target, q, Eigen::Vector3d::Zero(), steps, roll), run.Limits());
-      q = run.RunPhase("release", turn.duration_s(), PathReference(turn));
-    }
+    if (std::abs(roll.angle()) > 1e-3) q = TurnHand(run, world, target, q, roll);
   }
   const Eigen::AngleAxisd tilt = ReleaseTilt(ApproachAxis(world, q), options.release_tilt_deg);
-  if (tilt.angle() > 0) {
-    const int steps = std::max(1, static_cast<int>(std::ceil(tilt.angle() / (5 * kPi / 180))));  // 5 deg waypoints
-    const TimedPath down(CartesianWaypoints(world, target, q, Eigen::Vector3d::Zero(), steps, tilt), run.Limits());
-    q = run.RunPhase("release", down.duration_s(), PathReference(down));
-  }
+  if (tilt.angle() > 0) q = TurnHand(run, world, target, q, tilt);
   if (options.release_retreat_m > 0) {
     const Eigen::Vector3d approach = ApproachAxis(world, q);
     const int steps = std::max(1, static_cast<int>(std::ceil(options.release_retreat_m / 0.01)));  // 1 cm waypoints
