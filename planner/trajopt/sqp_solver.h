@@ -53,7 +53,7 @@ struct SqpOptions {
   // their bounds, the projected points never satisfy it, the search runs out, and Ceres takes the full step,
   // which LM then rejects. Such exhausted searches are most of a solve's residual evaluations (58 per solve
   // on BM_SqpStep). Default Ceres' own 20: capped at 10 (38 per solve) answers change, `single` lost one
-  // of 75 successes on 25 pairs and neither method finished sooner (README, "The SQP step").
+  // of 75 successes on 25 pairs and neither method finished sooner (planner/PERFORMANCE.md, "The SQP step").
   int subproblem_line_search_iterations = 20;
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
   // Ceres' Jacobi-scaled units: LM's damping starts at 1 / radius times the diagonal of the scaled J'J).
@@ -61,7 +61,7 @@ struct SqpOptions {
   // model ignored; on BM_SqpStep's steps half of its LM iterations are rejected (2.55 of 5 successful) and
   // a 5-iteration solve reaches 31 % of the decrease of the subproblem's optimum (200 iterations). Radius 1
   // with subproblem_warm_radius: 4.2 of 5 successful, 98 %, and a third fewer SQP steps on 25 pairs; it is
-  // not the default because it fails tests whose outcome hangs on the SQP's path (README, "The SQP step").
+  // not the default because it fails tests whose outcome hangs on the SQP's path (planner/PERFORMANCE.md, "The SQP step").
   double subproblem_initial_radius = 1e4;
   // Whether each subproblem after the first of an Init / SetTrajectory starts Ceres LM at the radius the
   // previous solve ended with (kept within [1e-3, 1e6]) instead of at subproblem_initial_radius. From a
