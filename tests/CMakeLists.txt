@@ -120,6 +120,21 @@ target_compile_definitions(fuzz_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:swi
                            FUZZ_CASES_PER_FILE=${SWITCHOPT_FUZZ_CASES})
 switchopt_register_tests(fuzz_test LABELS fuzz TIMEOUT 900)
 
+# One test per binary (the sanitizer pass): ctest -j2 starts the tests of highest COST first, so the longest
+# binaries do not start late beside an idle core (on a clean clone there is no CTestCostData.txt and ctest
+# would take them in the order above: switchopt_test, the longest, started ~20th). The costs are the
+# binaries' seconds in the sanitizer pass of .ci/run on a clean clone of 82487fc (2026-12-17); only their
+# order matters, and ctest's own measurements replace them after a first run.
+if(SWITCHOPT_TESTS_PER_BINARY)
+  foreach(cost switchopt_test:238 multi_goal_test:79 grasp_set_cache_test:74 arm_trial_test:69 ompl_test:67
+               fuzz_test:47 executor_test:24)
+    string(REPLACE ":" ";" parts ${cost})
+    list(GET parts 0 name)
+    list(GET parts 1 seconds)
+    set_tests_properties(${name} PROPERTIES COST ${seconds})
+  endforeach()
+endif()
+
 # Benchmarks (Google Benchmark): they report what they measure; run by hand, never by ctest.
 if(SWITCHOPT_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)

@@ -7,6 +7,7 @@
 
 #include "planner/trial/arm_trial.h"
 #include "planner/trial/trial.h"
+#include "tests/sanitizer_pass.h"
 
 namespace switchopt {
 namespace {
@@ -98,8 +99,9 @@ TEST_F(MultiGoalTest, ConcurrentTargetsGiveTheSequentialRun) {
 
 // The best is the first state of the seeded order with the lowest merit, and time_to_best is when that
 // state was computed: no later than the end, and the wall time of its step (or of its target's start).
+// The sanitizer pass runs it with two threads only (one thread's run is ConcurrentTargetsGiveTheSequentialRun's).
 TEST_F(MultiGoalTest, OneRunPerTargetAndTheBestIsTheLowestStateAtItsTime) {
-  for (int threads : {1, 2}) {
+  for (int threads = testing::Repetitions(1, 2); threads <= 2; ++threads) {
     TrialOptions o = Small(threads);
     o.repair_rounds = 0;  // a repair re-judges the best on the repaired problem
     const TrialResult r = RunTrial(*world_, o);

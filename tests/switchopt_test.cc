@@ -11,6 +11,7 @@
 #include "planner/trial/trial.h"
 #include "planner/trial_data/trial_result_json.h"
 #include "planner/trajopt/trajectory.h"
+#include "tests/sanitizer_pass.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -142,9 +143,12 @@ TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
 // With epsilon_explore = 1 the full method switches at t = 1; the ablation ignores epsilon (it never
 // explores), so every switch it makes is a decision. Both are the same run up to t = 1's draw (same seed,
 // same steps, the draw is made either way), so the ablation switches at t = 1 exactly when the full
-// method's switch there was a decision rather than an exploration.
+// method's switch there was a decision rather than an exploration. The sanitizer pass runs the first seed
+// only (the same two trials' code, tests/sanitizer_pass.h).
 TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
-  for (uint64_t seed : {1, 4}) {
+  constexpr uint64_t kSeeds[] = {1, 4};
+  for (int k = 0; k < testing::Repetitions(2, 1); ++k) {
+    const uint64_t seed = kSeeds[k];
     const TrialResult full = RunTrial(*world_, AlwaysExplore(Small("switchopt", seed)));
     ASSERT_FALSE(full.switches.empty()) << "seed " << seed;
     EXPECT_EQ(full.switches.front().iteration, 1) << "seed " << seed;
