@@ -4,6 +4,7 @@
 // scripted solver: switchopt_loop_test.)
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -11,6 +12,7 @@
 #include "planner/trial/trial.h"
 #include "planner/trial_data/trial_result_json.h"
 #include "planner/trajopt/trajectory.h"
+#include "sim/worker_pool.h"
 #include "tests/sanitizer_pass.h"
 #include "tests/test_scene.h"
 
@@ -85,8 +87,25 @@ class TrialTest : public ::testing::Test {
   static void SetUpTestSuite() {
     world_ = World::Load(10).release();
     world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
+    grasps_ = new GraspSet(TrialGraspSet(*world_, Small("single", 0)));
   }
-  static void TearDownTestSuite() { delete world_; }
+  static void TearDownTestSuite() {
+    delete grasps_;
+    delete world_;
+  }
+  // RunTrial (TrialGraspSet, then RunTrialOnGrasps) on the suite's one grasp set when `o` asks for the
+  // same set (the method, seed and budgets are not part of it), as a bench shares one set between its
+  // trials: a generation costs ~9 s in the sanitizer pass and this suite ran it ~20 times for one set.
+  // TrialGraspSet itself is grasp_set_cache_test's and arm_trial_test's subject; StartIsExactAndLimitsHold
+  // still goes through RunTrial.
+  static TrialResult Run(const TrialOptions& o) {
+    const TrialOptions g = Small("single", 0);
+    if (o.scene != g.scene || o.object != g.object || o.grasps != g.grasps || o.grasp_seed != g.grasp_seed ||
+        o.standoff_m != g.standoff_m || !o.grasp_file.empty())
+      return RunTrial(*world_, o);
+    WorkerPool pool(o.ResolvedThreads());
+    return RunTrialOnGrasps(*world_, o, *grasps_, std::chrono::steady_clock::now(), pool);
+  }
   static TrialOptions Small(const std::string& method, uint64_t seed) {
     TrialOptions o;
     o.scene = 10;
@@ -94,14 +113,17 @@ class TrialTest : public ::testing::Test {
     o.method = method;
     o.seed = seed;
     o.grasps = 60;
-    o.switchopt.n_it = 40;
+    // Half the loop budget in the sanitizer pass: the same rules and decision points, fewer steps between.
+    o.switchopt.n_it = testing::Repetitions(40, 20);
     o.sqp.max_steps = 60;
     o.threads = 2;
     return o;
   }
   static World* world_;
+  static GraspSet* grasps_;
 };
 World* TrialTest::world_ = nullptr;
+GraspSet* TrialTest::grasps_ = nullptr;
 
 // Algorithm 1 considers a switch at t = 1 (no cooldown yet), and with epsilon_explore = 1 its exploration
 // draw always accepts the best alternative: such a run switches at its first iteration whatever the seed
@@ -113,8 +135,8 @@ TrialOptions AlwaysExplore(TrialOptions o) {
 }
 
 TEST_F(TrialTest, SameSeedSameResult) {
-  const TrialResult a = RunTrial(*world_, AlwaysExplore(Small("switchopt", 3)));
-  const TrialResult b = RunTrial(*world_, AlwaysExplore(Small("switchopt", 3)));
+  const TrialResult a = Run(AlwaysExplore(Small("switchopt", 3)));
+  const TrialResult b = Run(AlwaysExplore(Small("switchopt", 3)));
   ASSERT_FALSE(a.switches.empty()) << "epsilon 1 switches at t = 1";
   EXPECT_EQ(a.switches.front().iteration, 1);
   EXPECT_EQ(a.best_merit, b.best_merit);
@@ -132,12 +154,12 @@ TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
     o.sqp.max_steps = 1;
     o.switchopt.refine_max_steps = 1;
     o.repair_rounds = 0;
-    return RunTrial(*world_, o).initial_target;
+    return Run(o).initial_target;
   };
   const int initial = initial_target("single");
   for (const char* m : {"switchopt", "switchopt-noexplore", "switchopt-fullseed"})
     EXPECT_EQ(initial_target(m), initial) << m;
-  EXPECT_EQ(RunTrial(*world_, Small("switchopt", 5)).initial_target, initial) << "the full run's start";
+  EXPECT_EQ(Run(Small("switchopt", 5)).initial_target, initial) << "the full run's start";
 }
 
 // With epsilon_explore = 1 the full method switches at t = 1; the ablation ignores epsilon (it never
@@ -149,10 +171,10 @@ TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
   constexpr uint64_t kSeeds[] = {1, 4};
   for (int k = 0; k < testing::Repetitions(2, 1); ++k) {
     const uint64_t seed = kSeeds[k];
-    const TrialResult full = RunTrial(*world_, AlwaysExplore(Small("switchopt", seed)));
+    const TrialResult full = Run(AlwaysExplore(Small("switchopt", seed)));
     ASSERT_FALSE(full.switches.empty()) << "seed " << seed;
     EXPECT_EQ(full.switches.front().iteration, 1) << "seed " << seed;
-    const TrialResult ablation = RunTrial(*world_, AlwaysExplore(Small("switchopt-noexplore", seed)));
+    const TrialResult ablation = Run(AlwaysExplore(Small("switchopt-noexplore", seed)));
     for (const SwitchRecord& s : ablation.switches) EXPECT_EQ(s.kind, "decision") << "seed " << seed;
     const bool ablation_switched_at_1 = !ablation.switches.empty() && ablation.switches.front().iteration == 1;
     EXPECT_EQ(ablation_switched_at_1, full.switches.front().kind == "decision") << "seed " << seed;
@@ -188,7 +210,7 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
   for (uint64_t seed : kRefinementSeeds) {
     TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
     if (seed >= 6) o = AlwaysExplore(Small("switchopt", seed));
-    const TrialResult r = RunTrial(*world_, o);
+    const TrialResult r = Run(o);
     if (r.termination.rfind("budget", 0) != 0 || static_cast<int>(r.history.size()) <= o.switchopt.n_it) continue;
     const IterationRecord* best = &r.history.front();
     for (int i = 0; i < o.switchopt.n_it; ++i)
@@ -211,7 +233,7 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
   // since the fingers may open ahead of their schedule, seeds 0-15 of this one all did).
   TrialOptions no_repair = Small("single", 0);
   no_repair.repair_rounds = 0;
-  const TrialResult single = RunTrial(*world_, no_repair);
+  const TrialResult single = Run(no_repair);
   const SqpStatistics& c = single.solve.statistics;
   // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
   EXPECT_EQ(c.steps, single.iterations);
@@ -232,7 +254,7 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
   EXPECT_LE(sqp_ms, single.time_to_finish_ms);
   EXPECT_GE(sqp_ms, 0.5 * single.time_to_finish_ms);
   // SwitchOpt keeps stepping a converged SQP until its next decision: fewer linearized steps than iterations.
-  const TrialResult sw = RunTrial(*world_, Small("switchopt", 3));
+  const TrialResult sw = Run(Small("switchopt", 3));
   EXPECT_LE(sw.solve.statistics.steps, sw.iterations);
   EXPECT_GT(sw.solve.statistics.steps, 0);
 
@@ -272,20 +294,20 @@ TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
   for (uint64_t seed = 0; seed < 5; ++seed) {
     o = Small("switchopt-noexplore", seed);
     o.switchopt.n_it = 200;
-    settled = RunTrial(*world_, o);
+    settled = Run(o);
     if (settled.success && settled.termination.rfind("settled", 0) == 0) break;
   }
   ASSERT_TRUE(settled.success) << settled.termination;
   EXPECT_EQ(settled.termination.rfind("settled", 0), 0u) << settled.termination;
   o.switchopt.stop_when_settled = false;
-  const TrialResult budget = RunTrial(*world_, o);
+  const TrialResult budget = Run(o);
   EXPECT_EQ(budget.termination.rfind("budget", 0), 0u) << budget.termination;
   EXPECT_GT(budget.iterations, o.switchopt.n_it);
   // Both runs refine and repair after their loops; the settled one left its loop early.
   EXPECT_LT(settled.iterations, budget.iterations) << "seed " << o.seed;
   o.switchopt.stop_when_settled = true;
   o.success_merit = 1e-9;  // no merit counts as a success: nothing settles
-  EXPECT_EQ(RunTrial(*world_, o).termination.rfind("budget", 0), 0u);
+  EXPECT_EQ(Run(o).termination.rfind("budget", 0), 0u);
 }
 
 TEST_F(TrialTest, StartIsExactAndLimitsHold) {
