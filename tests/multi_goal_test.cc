@@ -8,6 +8,7 @@
 #include "planner/trial/arm_trial.h"
 #include "planner/trial/trial.h"
 #include "tests/sanitizer_pass.h"
+#include "tests/shared_grasp_trials.h"
 
 namespace switchopt {
 namespace {
@@ -17,8 +18,14 @@ class MultiGoalTest : public ::testing::Test {
   static void SetUpTestSuite() {
     world_ = World::Load(10).release();
     world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
+    trials_ = new testing::SharedGraspTrials(*world_, Small(1));
   }
-  static void TearDownTestSuite() { delete world_; }
+  static void TearDownTestSuite() {
+    delete trials_;
+    delete world_;
+  }
+  // The suite's trials share one grasp set (tests/shared_grasp_trials.h).
+  static TrialResult Run(const TrialOptions& o) { return trials_->Run(o); }
   // A small trial: 40 candidates (about half reachable here), at most 12 SQP steps per target.
   static TrialOptions Small(int threads) {
     TrialOptions o;
@@ -32,8 +39,10 @@ class MultiGoalTest : public ::testing::Test {
     return o;
   }
   static World* world_;
+  static testing::SharedGraspTrials* trials_;
 };
 World* MultiGoalTest::world_ = nullptr;
+testing::SharedGraspTrials* MultiGoalTest::trials_ = nullptr;
 
 // One restart per target after the first, at the iteration where the next target's steps begin, and every
 // target attempted exactly once (a run without path repair, whose steps continue on the best target).
@@ -56,8 +65,8 @@ void ExpectOneRunPerTarget(const TrialResult& r) {
 }
 
 TEST_F(MultiGoalTest, ConcurrentTargetsGiveTheSequentialRun) {
-  const TrialResult one = RunTrial(*world_, Small(1));
-  const TrialResult two = RunTrial(*world_, Small(2));
+  const TrialResult one = Run(Small(1));
+  const TrialResult two = Run(Small(2));
   EXPECT_EQ(one.termination.rfind("all_targets_tried", 0), 0u) << one.termination;
   ASSERT_GE(one.switches.size(), 3u) << "the test needs several targets";
 
@@ -104,7 +113,7 @@ TEST_F(MultiGoalTest, OneRunPerTargetAndTheBestIsTheLowestStateAtItsTime) {
   for (int threads = testing::Repetitions(1, 2); threads <= 2; ++threads) {
     TrialOptions o = Small(threads);
     o.repair_rounds = 0;  // a repair re-judges the best on the repaired problem
-    const TrialResult r = RunTrial(*world_, o);
+    const TrialResult r = Run(o);
     ExpectOneRunPerTarget(r);
     const IterationRecord* lowest = &r.history.front();
     for (const IterationRecord& h : r.history)
@@ -127,9 +136,9 @@ TEST_F(MultiGoalTest, BothArmsRunInTurnOnAllThreads) {
   TrialOptions o = Small(1);
   o.arm = "both";
   o.arm_enough_merit = o.success_merit;  // any success is enough
-  const TrialResult one = RunArmTrial(worlds, o);
+  const TrialResult one = RunArmTrial(worlds, o, trials_->grasps());
   o.threads = 2;
-  const TrialResult two = RunArmTrial(worlds, o);
+  const TrialResult two = RunArmTrial(worlds, o, trials_->grasps());
   ASSERT_TRUE(one.success) << "the test needs a first arm that is enough";
   ASSERT_EQ(two.arms.size(), 2u);
   EXPECT_EQ(two.arm, one.arm);

@@ -4,7 +4,6 @@
 // scripted solver: switchopt_loop_test.)
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -12,8 +11,8 @@
 #include "planner/trial/trial.h"
 #include "planner/trial_data/trial_result_json.h"
 #include "planner/trajopt/trajectory.h"
-#include "sim/worker_pool.h"
 #include "tests/sanitizer_pass.h"
+#include "tests/shared_grasp_trials.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -87,25 +86,15 @@ class TrialTest : public ::testing::Test {
   static void SetUpTestSuite() {
     world_ = World::Load(10).release();
     world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
-    grasps_ = new GraspSet(TrialGraspSet(*world_, Small("single", 0)));
+    trials_ = new testing::SharedGraspTrials(*world_, Small("single", 0));
   }
   static void TearDownTestSuite() {
-    delete grasps_;
+    delete trials_;
     delete world_;
   }
-  // RunTrial (TrialGraspSet, then RunTrialOnGrasps) on the suite's one grasp set when `o` asks for the
-  // same set (the method, seed and budgets are not part of it), as a bench shares one set between its
-  // trials: a generation costs ~9 s in the sanitizer pass and this suite ran it ~20 times for one set.
-  // TrialGraspSet itself is grasp_set_cache_test's and arm_trial_test's subject; StartIsExactAndLimitsHold
-  // still goes through RunTrial.
-  static TrialResult Run(const TrialOptions& o) {
-    const TrialOptions g = Small("single", 0);
-    if (o.scene != g.scene || o.object != g.object || o.grasps != g.grasps || o.grasp_seed != g.grasp_seed ||
-        o.standoff_m != g.standoff_m || !o.grasp_file.empty())
-      return RunTrial(*world_, o);
-    WorkerPool pool(o.ResolvedThreads());
-    return RunTrialOnGrasps(*world_, o, *grasps_, std::chrono::steady_clock::now(), pool);
-  }
+  // The suite's trials share one grasp set (tests/shared_grasp_trials.h; ~20 generations of the same set
+  // before); StartIsExactAndLimitsHold still goes through RunTrial.
+  static TrialResult Run(const TrialOptions& o) { return trials_->Run(o); }
   static TrialOptions Small(const std::string& method, uint64_t seed) {
     TrialOptions o;
     o.scene = 10;
@@ -120,10 +109,10 @@ class TrialTest : public ::testing::Test {
     return o;
   }
   static World* world_;
-  static GraspSet* grasps_;
+  static testing::SharedGraspTrials* trials_;
 };
 World* TrialTest::world_ = nullptr;
-GraspSet* TrialTest::grasps_ = nullptr;
+testing::SharedGraspTrials* TrialTest::trials_ = nullptr;
 
 // Algorithm 1 considers a switch at t = 1 (no cooldown yet), and with epsilon_explore = 1 its exploration
 // draw always accepts the best alternative: such a run switches at its first iteration whatever the seed
