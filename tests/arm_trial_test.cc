@@ -243,9 +243,11 @@ TEST(ArmTrialTest, LeftAloneReproducesTheLeftArmOfBoth) {
   o.arm_rule = "all";
   o.threads = 2;
   const TrialWorlds worlds(10, "both", o.problem.query_distance_m);
-  const TrialResult both = RunArmTrial(worlds, o);
+  // One grasp set for both runs (it does not depend on the arm: GraspSetDoesNotDependOnTheArm).
+  const GraspSet grasps = TrialGraspSet(worlds.Get(Arm::kRight), o);
+  const TrialResult both = RunArmTrial(worlds, o, grasps);
   o.arm = "left";
-  const TrialResult left = RunArmTrial(worlds, o);
+  const TrialResult left = RunArmTrial(worlds, o, grasps);
   ASSERT_EQ(both.arms.size(), 2u);
   const ArmSummary& in_both = both.arms[1];
   ASSERT_EQ(in_both.arm, "left");
@@ -271,7 +273,8 @@ TEST(ArmTrialTest, ObjectOnTheLeftIsGraspedWithTheLeftArm) {
   o.threads = 2;  // both arms at once
   o.arm_rule = "all";
   const TrialWorlds worlds(10, "both", o.problem.query_distance_m);
-  const TrialResult r = RunArmTrial(worlds, o);
+  const GraspSet grasps = TrialGraspSet(worlds.Get(Arm::kRight), o);  // for both arms, generated once
+  const TrialResult r = RunArmTrial(worlds, o, grasps);
   EXPECT_EQ(r.arm, "left");
   ASSERT_EQ(r.arms.size(), 2u);
   EXPECT_EQ(r.arms[0].arm, "right");
@@ -286,7 +289,7 @@ TEST(ArmTrialTest, ObjectOnTheLeftIsGraspedWithTheLeftArm) {
   // Rule "ranked" plans the left arm first; after its success (any, here) the right arm is not needed.
   o.arm_rule = "ranked";
   o.arm_enough_merit = o.success_merit;
-  const TrialResult ranked = RunArmTrial(worlds, o);
+  const TrialResult ranked = RunArmTrial(worlds, o, grasps);
   ASSERT_TRUE(ranked.success);
   EXPECT_EQ(ranked.arms[0].status, kArmNotNeeded);
   EXPECT_EQ(ranked.best_merit, r.best_merit);
