@@ -15,6 +15,7 @@
 #include "planner/ompl/transit_planner.h"
 #include "planner/trial/trial.h"
 #include "sim/executor.h"
+#include "tests/shared_grasp_trials.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -165,8 +166,14 @@ class OmplTrialTest : public ::testing::Test {
         "<body name='wall'><geom name='wall/box' type='box' size='0.01 0.12 0.08' pos='0.45 -0.30 0.83'/></body>";
     world_ = new World(LoadRobotDescription(DefaultUrdfPath()), testing::WriteTestScene("ompl_trial", bodies));
     world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
+    trials_ = new testing::SharedGraspTrials(*world_, Options("ompl", 0));
   }
-  static void TearDownTestSuite() { delete world_; }
+  static void TearDownTestSuite() {
+    delete trials_;
+    delete world_;
+  }
+  // The suite's trials share one grasp set (tests/shared_grasp_trials.h).
+  static TrialResult Run(const TrialOptions& o) { return trials_->Run(o); }
   static TrialOptions Options(const std::string& method, uint64_t seed) {
     TrialOptions o;
     o.object = "box";
@@ -180,8 +187,10 @@ class OmplTrialTest : public ::testing::Test {
     return o;
   }
   static World* world_;
+  static testing::SharedGraspTrials* trials_;
 };
 World* OmplTrialTest::world_ = nullptr;
+testing::SharedGraspTrials* OmplTrialTest::trials_ = nullptr;
 
 // ABIT*'s answer is what it finds within its time budget, so it depends on the CPU it gets: in the sanitizer
 // build (validity checks ~20x slower, two test processes on two cores) it failed this test's answer checks
@@ -200,7 +209,7 @@ TEST_F(OmplTrialTest, EveryPeerPlansPastTheWall) {
     // transits can graze the table between the planner's samples and penetrate it at the success check's
     // (resample_clear false, README "The OMPL peers"); a 2 mm padding keeps this test about planning.
     if (std::string(method) == "ompl-optimal") o.ompl.padding_m = 0.002;
-    const TrialResult r = RunTrial(*world_, o);
+    const TrialResult r = Run(o);
     // The obstacle matters: the straight seed toward the initial target is not collision-free.
     TrajectoryEvaluator evaluator(*world_, ProblemOptions{}, "box");
     EXPECT_FALSE(CheckPath(evaluator, r.initial_trajectory).collision_free) << method;
@@ -244,7 +253,7 @@ TEST_F(OmplTrialTest, EveryPeerPlansPastTheWall) {
 // method) is a valid goal state of the peers at every padding up to 2 mm.
 TEST_F(OmplTrialTest, EveryStandoffTheIkAcceptsIsAValidGoal) {
   const TrialOptions o = Options("ompl", 0);
-  const GraspSet grasps = TrialGraspSet(*world_, o);
+  const GraspSet& grasps = trials_->grasps();
   IkCache ik(*world_, grasps, o.problem.margins.FinalApproach(), o.ik, o.seed);
   int reachable = 0;
   for (double padding : {0.0, 0.001, 0.002}) {
@@ -262,10 +271,10 @@ TEST_F(OmplTrialTest, EveryStandoffTheIkAcceptsIsAValidGoal) {
 // SceneReplica's approach: the Cartesian path ends on the grasp pose (fraction 1 here), its steps are
 // straight in Cartesian space, and the answer's approach waypoints lie on that line.
 TEST_F(OmplTrialTest, SequentialApproachIsAStraightCartesianLineToTheGrasp) {
-  const TrialResult r = RunTrial(*world_, Options("ompl-sequential", 2));
+  const TrialResult r = Run(Options("ompl-sequential", 2));
   ASSERT_TRUE(r.ompl.has_value());
   ASSERT_EQ(r.ompl->approach_fraction, 1.0);
-  const GraspSet grasps = TrialGraspSet(*world_, Options("ompl-sequential", 2));
+  const GraspSet& grasps = trials_->grasps();
   int k = -1;
   for (size_t i = 0; i < grasps.grasps.size(); ++i)
     if (grasps.grasps[i].index == r.final_target) k = static_cast<int>(i);
@@ -287,8 +296,8 @@ TEST_F(OmplTrialTest, SequentialApproachIsAStraightCartesianLineToTheGrasp) {
 
 TEST_F(OmplTrialTest, SameSeedSameTrial) {
   for (const char* method : {"ompl", "ompl-sequential"}) {
-    const TrialResult a = RunTrial(*world_, Options(method, 4));
-    const TrialResult b = RunTrial(*world_, Options(method, 4));
+    const TrialResult a = Run(Options(method, 4));
+    const TrialResult b = Run(Options(method, 4));
     EXPECT_EQ(a.final_target, b.final_target) << method;
     EXPECT_EQ(a.trajectory, b.trajectory) << method;
     EXPECT_EQ(a.best_merit, b.best_merit) << method;
