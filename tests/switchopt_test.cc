@@ -299,8 +299,13 @@ TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
   EXPECT_EQ(Run(o).termination.rfind("budget", 0), 0u);
 }
 
+// Also the suite's shared grasp set's check: RunTrial (its own generation) and Run give the same trial.
 TEST_F(TrialTest, StartIsExactAndLimitsHold) {
   const TrialResult r = RunTrial(*world_, Small("single", 0));
+  const TrialResult shared = Run(Small("single", 0));
+  EXPECT_EQ(shared.trajectory, r.trajectory);
+  EXPECT_EQ(shared.best_merit, r.best_merit);
+  EXPECT_EQ(shared.final_target, r.final_target);
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_EQ(r.trajectory.front(), StartConfiguration(RightArm()));
   for (const JointVector& q : r.trajectory) {
