@@ -122,12 +122,13 @@ switchopt_register_tests(fuzz_test LABELS fuzz TIMEOUT 900)
 
 # One test per binary (the sanitizer pass): ctest -j2 starts the tests of highest COST first, so the longest
 # binaries do not start late beside an idle core (on a clean clone there is no CTestCostData.txt and ctest
-# would take them in the order above: switchopt_test, the longest, started ~20th). The costs are the
-# binaries' seconds in the sanitizer pass of .ci/run on a clean clone of 82487fc (2026-12-17); only their
-# order matters, and ctest's own measurements replace them after a first run.
+# would take them in the order above: switchopt_test, then the longest, started ~20th). The costs are
+# seconds under the sanitizer (2026-12-17): CPU time of each binary alone for those the shared grasp sets
+# changed, the wall time in .ci/run on a clean clone of 82487fc for the others; only their order matters,
+# and ctest's own measurements replace them after a first run.
 if(SWITCHOPT_TESTS_PER_BINARY)
-  foreach(cost switchopt_test:238 multi_goal_test:79 grasp_set_cache_test:74 arm_trial_test:69 ompl_test:67
-               fuzz_test:47 executor_test:24)
+  foreach(cost grasp_set_cache_test:74 switchopt_test:62 arm_trial_test:60 fuzz_test:47 multi_goal_test:39
+               executor_test:24 ompl_test:11)
     string(REPLACE ":" ";" parts ${cost})
     list(GET parts 0 name)
     list(GET parts 1 seconds)
