@@ -120,6 +120,22 @@ target_compile_definitions(fuzz_test PRIVATE SWITCHOPT_BINARY="$<TARGET_FILE:swi
                            FUZZ_CASES_PER_FILE=${SWITCHOPT_FUZZ_CASES})
 switchopt_register_tests(fuzz_test LABELS fuzz TIMEOUT 900)
 
+# One test per binary (the sanitizer pass): ctest -j2 starts the tests of highest COST first, so the longest
+# binaries do not start late beside an idle core (on a clean clone there is no CTestCostData.txt and ctest
+# would take them in the order above: switchopt_test, then the longest, started ~20th). The costs are
+# seconds under the sanitizer (2026-12-17): CPU time of each binary alone for those the shared grasp sets
+# changed, the wall time in .ci/run on a clean clone of 82487fc for the others; only their order matters,
+# and ctest's own measurements replace them after a first run.
+if(SWITCHOPT_TESTS_PER_BINARY)
+  foreach(cost grasp_set_cache_test:74 switchopt_test:62 arm_trial_test:60 fuzz_test:47 multi_goal_test:39
+               executor_test:24 ompl_test:11)
+    string(REPLACE ":" ";" parts ${cost})
+    list(GET parts 0 name)
+    list(GET parts 1 seconds)
+    set_tests_properties(${name} PROPERTIES COST ${seconds})
+  endforeach()
+endif()
+
 # Benchmarks (Google Benchmark): they report what they measure; run by hand, never by ctest.
 if(SWITCHOPT_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)

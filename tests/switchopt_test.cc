@@ -11,6 +11,8 @@
 #include "planner/trial/trial.h"
 #include "planner/trial_data/trial_result_json.h"
 #include "planner/trajopt/trajectory.h"
+#include "tests/sanitizer_pass.h"
+#include "tests/shared_grasp_trials.h"
 #include "tests/test_scene.h"
 
 namespace switchopt {
@@ -84,8 +86,15 @@ class TrialTest : public ::testing::Test {
   static void SetUpTestSuite() {
     world_ = World::Load(10).release();
     world_->SetQueryDistance(ProblemOptions{}.query_distance_m);
+    trials_ = new testing::SharedGraspTrials(*world_, Small("single", 0));
   }
-  static void TearDownTestSuite() { delete world_; }
+  static void TearDownTestSuite() {
+    delete trials_;
+    delete world_;
+  }
+  // The suite's trials share one grasp set (tests/shared_grasp_trials.h; ~20 generations of the same set
+  // before); StartIsExactAndLimitsHold still goes through RunTrial.
+  static TrialResult Run(const TrialOptions& o) { return trials_->Run(o); }
   static TrialOptions Small(const std::string& method, uint64_t seed) {
     TrialOptions o;
     o.scene = 10;
@@ -93,14 +102,17 @@ class TrialTest : public ::testing::Test {
     o.method = method;
     o.seed = seed;
     o.grasps = 60;
-    o.switchopt.n_it = 40;
+    // Half the loop budget in the sanitizer pass: the same rules and decision points, fewer steps between.
+    o.switchopt.n_it = testing::Repetitions(40, 20);
     o.sqp.max_steps = 60;
     o.threads = 2;
     return o;
   }
   static World* world_;
+  static testing::SharedGraspTrials* trials_;
 };
 World* TrialTest::world_ = nullptr;
+testing::SharedGraspTrials* TrialTest::trials_ = nullptr;
 
 // Algorithm 1 considers a switch at t = 1 (no cooldown yet), and with epsilon_explore = 1 its exploration
 // draw always accepts the best alternative: such a run switches at its first iteration whatever the seed
@@ -112,8 +124,8 @@ TrialOptions AlwaysExplore(TrialOptions o) {
 }
 
 TEST_F(TrialTest, SameSeedSameResult) {
-  const TrialResult a = RunTrial(*world_, AlwaysExplore(Small("switchopt", 3)));
-  const TrialResult b = RunTrial(*world_, AlwaysExplore(Small("switchopt", 3)));
+  const TrialResult a = Run(AlwaysExplore(Small("switchopt", 3)));
+  const TrialResult b = Run(AlwaysExplore(Small("switchopt", 3)));
   ASSERT_FALSE(a.switches.empty()) << "epsilon 1 switches at t = 1";
   EXPECT_EQ(a.switches.front().iteration, 1);
   EXPECT_EQ(a.best_merit, b.best_merit);
@@ -131,24 +143,27 @@ TEST_F(TrialTest, EveryMethodStartsFromTheSameTarget) {
     o.sqp.max_steps = 1;
     o.switchopt.refine_max_steps = 1;
     o.repair_rounds = 0;
-    return RunTrial(*world_, o).initial_target;
+    return Run(o).initial_target;
   };
   const int initial = initial_target("single");
   for (const char* m : {"switchopt", "switchopt-noexplore", "switchopt-fullseed"})
     EXPECT_EQ(initial_target(m), initial) << m;
-  EXPECT_EQ(RunTrial(*world_, Small("switchopt", 5)).initial_target, initial) << "the full run's start";
+  EXPECT_EQ(Run(Small("switchopt", 5)).initial_target, initial) << "the full run's start";
 }
 
 // With epsilon_explore = 1 the full method switches at t = 1; the ablation ignores epsilon (it never
 // explores), so every switch it makes is a decision. Both are the same run up to t = 1's draw (same seed,
 // same steps, the draw is made either way), so the ablation switches at t = 1 exactly when the full
-// method's switch there was a decision rather than an exploration.
+// method's switch there was a decision rather than an exploration. The sanitizer pass runs the first seed
+// only (the same two trials' code, tests/sanitizer_pass.h).
 TEST_F(TrialTest, FullMethodExploresAndTheAblationOnlyDecides) {
-  for (uint64_t seed : {1, 4}) {
-    const TrialResult full = RunTrial(*world_, AlwaysExplore(Small("switchopt", seed)));
+  constexpr uint64_t kSeeds[] = {1, 4};
+  for (int k = 0; k < testing::Repetitions(2, 1); ++k) {
+    const uint64_t seed = kSeeds[k];
+    const TrialResult full = Run(AlwaysExplore(Small("switchopt", seed)));
     ASSERT_FALSE(full.switches.empty()) << "seed " << seed;
     EXPECT_EQ(full.switches.front().iteration, 1) << "seed " << seed;
-    const TrialResult ablation = RunTrial(*world_, AlwaysExplore(Small("switchopt-noexplore", seed)));
+    const TrialResult ablation = Run(AlwaysExplore(Small("switchopt-noexplore", seed)));
     for (const SwitchRecord& s : ablation.switches) EXPECT_EQ(s.kind, "decision") << "seed " << seed;
     const bool ablation_switched_at_1 = !ablation.switches.empty() && ablation.switches.front().iteration == 1;
     EXPECT_EQ(ablation_switched_at_1, full.switches.front().kind == "decision") << "seed " << seed;
@@ -184,7 +199,7 @@ TEST_F(TrialTest, FinalRefinementRestartsFromTheBestTarget) {
   for (uint64_t seed : kRefinementSeeds) {
     TrialOptions o = Small(seed % 2 ? "switchopt" : "switchopt-noexplore", seed);
     if (seed >= 6) o = AlwaysExplore(Small("switchopt", seed));
-    const TrialResult r = RunTrial(*world_, o);
+    const TrialResult r = Run(o);
     if (r.termination.rfind("budget", 0) != 0 || static_cast<int>(r.history.size()) <= o.switchopt.n_it) continue;
     const IterationRecord* best = &r.history.front();
     for (int i = 0; i < o.switchopt.n_it; ++i)
@@ -207,7 +222,7 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
   // since the fingers may open ahead of their schedule, seeds 0-15 of this one all did).
   TrialOptions no_repair = Small("single", 0);
   no_repair.repair_rounds = 0;
-  const TrialResult single = RunTrial(*world_, no_repair);
+  const TrialResult single = Run(no_repair);
   const SqpStatistics& c = single.solve.statistics;
   // Single-Goal steps until stagnation or convergence (then repairs): every step linearizes.
   EXPECT_EQ(c.steps, single.iterations);
@@ -228,7 +243,7 @@ TEST_F(TrialTest, SolveSummaryCountsTheTrialsSqpWorkAndRoundTrips) {
   EXPECT_LE(sqp_ms, single.time_to_finish_ms);
   EXPECT_GE(sqp_ms, 0.5 * single.time_to_finish_ms);
   // SwitchOpt keeps stepping a converged SQP until its next decision: fewer linearized steps than iterations.
-  const TrialResult sw = RunTrial(*world_, Small("switchopt", 3));
+  const TrialResult sw = Run(Small("switchopt", 3));
   EXPECT_LE(sw.solve.statistics.steps, sw.iterations);
   EXPECT_GT(sw.solve.statistics.steps, 0);
 
@@ -268,24 +283,29 @@ TEST_F(TrialTest, SettledRunEndsBeforeTheBudget) {
   for (uint64_t seed = 0; seed < 5; ++seed) {
     o = Small("switchopt-noexplore", seed);
     o.switchopt.n_it = 200;
-    settled = RunTrial(*world_, o);
+    settled = Run(o);
     if (settled.success && settled.termination.rfind("settled", 0) == 0) break;
   }
   ASSERT_TRUE(settled.success) << settled.termination;
   EXPECT_EQ(settled.termination.rfind("settled", 0), 0u) << settled.termination;
   o.switchopt.stop_when_settled = false;
-  const TrialResult budget = RunTrial(*world_, o);
+  const TrialResult budget = Run(o);
   EXPECT_EQ(budget.termination.rfind("budget", 0), 0u) << budget.termination;
   EXPECT_GT(budget.iterations, o.switchopt.n_it);
   // Both runs refine and repair after their loops; the settled one left its loop early.
   EXPECT_LT(settled.iterations, budget.iterations) << "seed " << o.seed;
   o.switchopt.stop_when_settled = true;
   o.success_merit = 1e-9;  // no merit counts as a success: nothing settles
-  EXPECT_EQ(RunTrial(*world_, o).termination.rfind("budget", 0), 0u);
+  EXPECT_EQ(Run(o).termination.rfind("budget", 0), 0u);
 }
 
+// Also the suite's shared grasp set's check: RunTrial (its own generation) and Run give the same trial.
 TEST_F(TrialTest, StartIsExactAndLimitsHold) {
   const TrialResult r = RunTrial(*world_, Small("single", 0));
+  const TrialResult shared = Run(Small("single", 0));
+  EXPECT_EQ(shared.trajectory, r.trajectory);
+  EXPECT_EQ(shared.best_merit, r.best_merit);
+  EXPECT_EQ(shared.final_target, r.final_target);
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_EQ(r.trajectory.front(), StartConfiguration(RightArm()));
   for (const JointVector& q : r.trajectory) {
