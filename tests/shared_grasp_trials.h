@@ -13,16 +13,14 @@ namespace switchopt::testing {
 
 class SharedGraspTrials {
  public:
-  // The set of `key`'s scene, object, candidate count, grasp seed and standoff, on `world` (kept by reference).
+  // The set of `key`'s scene and GraspSetKey, on `world` (kept by reference).
   SharedGraspTrials(const World& world, const TrialOptions& key)
       : world_(world), key_(key), grasps_(TrialGraspSet(world, key)) {}
 
   // RunTrial(world, o), on the shared set when `o` asks for that set (method, seed and budgets are not part
   // of a grasp set), else through RunTrial itself.
   TrialResult Run(const TrialOptions& o) const {
-    if (o.scene != key_.scene || o.object != key_.object || o.grasps != key_.grasps ||
-        o.grasp_seed != key_.grasp_seed || o.standoff_m != key_.standoff_m || !o.grasp_file.empty())
-      return RunTrial(world_, o);
+    if (o.scene != key_.scene || GraspSetKey(o) != GraspSetKey(key_)) return RunTrial(world_, o);
     WorkerPool pool(o.ResolvedThreads());
     return RunTrialOnGrasps(world_, o, grasps_, std::chrono::steady_clock::now(), pool);
   }

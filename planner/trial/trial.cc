@@ -1,6 +1,7 @@
 #include "planner/trial/trial.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 
 #include "planner/grasp/grasp_file.h"
@@ -117,6 +118,13 @@ GraspSet TrialGraspSet(const World& world, const TrialOptions& options) {
     throw NoReachableGrasp("no grasp candidate for " + options.object + " in scene " + SceneName(options) +
                            ": " + why_none);
   return set;
+}
+
+std::string GraspSetKey(const TrialOptions& o) {
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, "|%d|%llu|%.17g|", o.grasps, static_cast<unsigned long long>(o.grasp_seed),
+                o.standoff_m);
+  return o.object + numbers + o.grasp_file;
 }
 
 TrialResult RunTrial(const World& world, const TrialOptions& options) {

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <string>
 
 #include "planner/grasp/grasp.h"
 #include "planner/strategy/trial_context.h"
@@ -37,6 +38,9 @@ int RepairPath(const TrialOptions& options, TrialRecorder& rec, SqpSolver& solve
 // The grasp set a trial plans toward: options.grasp_file's (planner/grasp/grasp_file.h), else options.grasps
 // generated candidates (options.grasp_seed).
 GraspSet TrialGraspSet(const World& world, const TrialOptions& options);
+// Everything TrialGraspSet's answer depends on besides the World (object, candidate count, grasp seed,
+// standoff, grasp file) as one string: options with equal keys get the same set from the same World.
+std::string GraspSetKey(const TrialOptions& options);
 
 // The seeded order of candidate positions a trial considers; depends on (scene, object, seed) only, so
 // every method of a trial starts from the same initial target (the first reachable one).

@@ -1,16 +1,11 @@
 #include "tools/cli/grasp_set_cache.h"
 
-#include <cstdio>
-
 #include "planner/trial/trial.h"
 
 namespace switchopt {
 
 std::string GraspSetCache::Key(const std::string& scene, const TrialOptions& o) {
-  char numbers[96];
-  std::snprintf(numbers, sizeof numbers, "|%d|%llu|%.17g|", o.grasps, static_cast<unsigned long long>(o.grasp_seed),
-                o.standoff_m);
-  return scene + "|" + o.object + numbers + o.grasp_file;
+  return scene + "|" + GraspSetKey(o);
 }
 
 std::shared_ptr<const GraspSet> GraspSetCache::Get(const std::string& scene, const TrialWorlds& worlds,
