@@ -34,6 +34,8 @@ std::string ExecutionOptions::Validate() const {
         Check(min_segment_duration_s >= 0, "min_segment_duration_s must be >= 0"),
         Check(final_approach_distance_m >= 0, "final_approach_distance_m must be >= 0"),
         Check(final_approach_speed > 0 && final_approach_speed <= 1, "final_approach_speed must be in (0, 1]"),
+        Check(!open_before_final_approach || final_approach_distance_m > 0,
+              "open_before_final_approach needs final_approach_distance_m > 0"),
         Check(close_force_n > 0 && close_force_n <= 16, "close_force_n must be in (0, 16] N"),
         Check(close_overtravel_m >= 0, "close_overtravel_m must be >= 0"),
         Check(close_duration_s > 0, "close_duration_s must be > 0"),

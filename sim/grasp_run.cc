@@ -86,6 +86,13 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
   return path;
 }
 
+void OpenFingersAhead(std::vector<JointVector>* path) {
+  JointVector widest = path->front();
+  for (const JointVector& q : *path)
+    for (int i = kFingerIndex0; i < kDof; ++i) widest[i] = std::max(widest[i], q[i]);
+  for (JointVector& q : *path) q.tail<kDof - kFingerIndex0>() = widest.tail<kDof - kFingerIndex0>();
+}
+
 int FinalApproachStart(const World& world, const std::vector<JointVector>& path, double distance_m) {
   if (path.empty()) throw std::invalid_argument("FinalApproachStart: empty path");
   const int last = static_cast<int>(path.size()) - 1;
@@ -158,7 +165,13 @@ JointVector GraspRun::RunGraspPhases(const std::vector<JointVector>& waypoints, 
     TimingLimits slow = limits;
     slow.max_velocity *= options_.final_approach_speed;
     slow.max_acceleration *= options_.final_approach_speed;
-    const TimedPath final_approach(std::vector<JointVector>(approach.begin() + final_start, approach.end()), slow);
+    std::vector<JointVector> tail(approach.begin() + final_start, approach.end());
+    if (options_.open_before_final_approach) {
+      OpenFingersAhead(&tail);
+      const TimedPath open_first({q, tail.front()}, limits);
+      q = RunPhase("approach", open_first.duration_s(), PathReference(open_first));
+    }
+    const TimedPath final_approach(tail, slow);
     q = RunPhase("approach", final_approach.duration_s(), PathReference(final_approach));
   }
 

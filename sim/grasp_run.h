@@ -42,6 +42,10 @@ std::vector<JointVector> CartesianWaypoints(const World& world, const std::strin
 // distance_m <= 0), 0 when all are. Throws std::invalid_argument for an empty path.
 int FinalApproachStart(const World& world, const std::vector<JointVector>& path, double distance_m);
 
+// Every waypoint of `path` (the final approach) gets, per finger, the widest value that finger has anywhere
+// on it: the fingers are open from the path's first waypoint on (ExecutionOptions::open_before_final_approach).
+void OpenFingersAhead(std::vector<JointVector>* path);
+
 // The gripper's widest opening (m): both fingers at their 0.045 m stop.
 constexpr double kMaxFingerOpeningM = 0.09;
 

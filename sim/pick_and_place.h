@@ -73,6 +73,7 @@ struct PickAndPlaceOptions {
     e.contact_timeconst_steps = 5.0;
     e.final_approach_distance_m = 0.12;  // the 0.10 m standoff and 2 cm for the plan's standoff tolerance
     e.final_approach_speed = 0.3;
+    e.open_before_final_approach = true;  // fingertips that reached the target still half-closed tipped it
     e.max_contact_depth_m = 0.05;  // 2x the deepest real sink seen (2.5 cm), far below the 0.69 m error
     return e;
   }
