@@ -413,5 +413,48 @@ TEST(PickAndPlaceTest, DrillHungOnAFingerFallsOffWhenTheFingersTurnStraightDown)
   EXPECT_EQ(hung.failure_reason, "still touching a finger after the release");
 }
 
+// Scene 33's standing bleach bottle, planned from the front with the approach 18 deg upward (the all-20
+// run's attempt 33/random/1, both orders alike): the plan opens the fingers over its segment 24 -> 25,
+// where the 0.1 m fingers' tips already reach the bottle's front face, so half-open fingertips push it
+// over onto the pudding box and the tilted bottle is not held between both fingers. Opened at the final
+// approach's first waypoint, the fingers pass either side of it and it is lifted. Fails when the fingers
+// do not open before the final approach.
+TEST(PickAndPlaceTest, FingersOpenBeforeTheFinalApproachPassTheStandingBottle) {
+  const std::unique_ptr<World> world = World::Load(33, Arm::kLeft);
+  const std::vector<JointVector> plan = ReadPlan("approach_bleach_33.txt");
+  ASSERT_EQ(plan.size(), 30u);
+  const double opening = 0.074;
+  PickAndPlaceOptions grasp_only;  // no carry needed: the judgement is at the end of the hold
+  grasp_only.execution.record_fps = 0;
+  grasp_only.release_tilt_deg = 0;
+  grasp_only.release_roll_deg = 0;
+  const PickAndPlaceResult held = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, grasp_only);
+  EXPECT_TRUE(held.held_after_lift) << held.failure_reason;
+  EXPECT_GT(held.execution.object_height_gain_m, 0.2);
+  PickAndPlaceOptions as_planned = grasp_only;
+  as_planned.execution.open_before_final_approach = false;
+  const PickAndPlaceResult tipped = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, as_planned);
+  EXPECT_FALSE(tipped.held_after_lift);
+}
+
+TEST(FinalApproachTest, OpenFingersAheadHoldsEachFingersWidestValueFromTheStart) {
+  JointVector closed = JointVector::Zero(), half = JointVector::Zero(), open = JointVector::Zero();
+  closed[0] = 0.1, half[0] = 0.2, open[0] = 0.3;  // the torso moves; only the fingers change
+  half[kDof - 2] = 0.02, half[kDof - 1] = 0.036;
+  open[kDof - 2] = 0.039, open[kDof - 1] = 0.03;
+  std::vector<JointVector> path = {closed, half, open};
+  OpenFingersAhead(&path);
+  for (const JointVector& q : path) {
+    EXPECT_DOUBLE_EQ(q[kDof - 2], 0.039);
+    EXPECT_DOUBLE_EQ(q[kDof - 1], 0.036);
+  }
+  EXPECT_DOUBLE_EQ(path[0][0], 0.1);
+  EXPECT_DOUBLE_EQ(path[2][0], 0.3);
+  ExecutionOptions bad;
+  bad.open_before_final_approach = true;
+  bad.final_approach_distance_m = 0;
+  EXPECT_NE(bad.Validate().find("open_before_final_approach"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace switchopt
