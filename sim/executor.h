@@ -53,10 +53,12 @@ struct ExecutionOptions {
   // as long as the standoff, so the plan's fingertips reach the target's near face while the plan still
   // has them opening (its waypoints closed at the standoff, open at the next); the arm's straight
   // interpolation swept half-open fingertips into the face of scene 33's standing bleach bottle, which
-  // tipped onto a neighbour and was not held (both orders). With this the arm holds at the final approach's
-  // first waypoint while the fingers go to the widest the plan opens them there on (per finger), and the
-  // final approach keeps them that open. Needs final_approach_distance_m > 0. Like SceneReplica's
-  // scripts, which open the gripper before the move in from the standoff.
+  // tipped onto a neighbour and was not held (both orders). With this, when the plan's own final approach
+  // penetrates something between its waypoints and the opened one comes no nearer to anything
+  // (OpeningAheadRepairsThePlan, sim/grasp_run.h), the arm holds at the final approach's first waypoint while
+  // the fingers go to the widest the plan opens them there on (per finger), and the final approach keeps
+  // them that open. Needs final_approach_distance_m > 0. SceneReplica's scripts, too, open the gripper
+  // before the move in from the standoff.
   bool open_before_final_approach = false;  // (the physics sequences: true)
   double close_force_n = 10.0;          // squeeze force limit per finger (N), (0, 16]: URDF effort is 16 N
   double close_overtravel_m = 0.02;     // finger reference below the closed stop while closing (m), >= 0

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "models/pose_math.h"
@@ -93,6 +95,47 @@ void OpenFingersAhead(std::vector<JointVector>* path) {
   for (JointVector& q : *path) q.tail<kDof - kFingerIndex0>() = widest.tail<kDof - kFingerIndex0>();
 }
 
+namespace {
+
+// Per geom pair that CollisionQuery lists, the smallest distance (m; < 0 penetration) over `path` sampled at
+// kSweepSamples points per segment (linear in the joints, as TimedPath moves), and the pair's safety margin.
+constexpr int kSweepSamples = 10;  // ~2 mm of grasping-frame travel per sample on a 2 cm final-approach segment
+struct PairClearance {
+  double least_m;
+  double margin_m;
+};
+std::map<std::pair<int, int>, PairClearance> SweepClearances(Kinematics& kin, const CollisionQuery& query,
+                                                             const std::vector<JointVector>& path) {
+  std::map<std::pair<int, int>, PairClearance> least;
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+    for (int i = 0; i <= kSweepSamples; ++i) {
+      kin.SetConfiguration(path[k] + (path[k + 1] - path[k]) * (static_cast<double>(i) / kSweepSamples));
+      for (const ContactPair& p : query.Query(kin, false)) {
+        auto [it, inserted] = least.emplace(std::make_pair(p.geom_a, p.geom_b), PairClearance{p.distance_m, p.safety_margin_m});
+        if (!inserted) it->second.least_m = std::min(it->second.least_m, p.distance_m);
+      }
+    }
+  return least;
+}
+
+}  // namespace
+
+bool OpeningAheadRepairsThePlan(const World& world, const std::string& target, const std::vector<JointVector>& plan,
+                         const std::vector<JointVector>& changed) {
+  Kinematics kin(world);
+  const CollisionQuery query(world, CollisionMargins{}, target);
+  const auto planned = SweepClearances(kin, query, plan);
+  bool plan_penetrates = false;
+  for (const auto& [pair, c] : planned) plan_penetrates |= c.least_m < 0;
+  if (!plan_penetrates) return false;  // what the plan does is clear between its waypoints too: keep it
+  for (const auto& [pair, c] : SweepClearances(kin, query, changed)) {
+    if (c.least_m >= c.margin_m) continue;  // clear by the planner's own margin for that pair
+    const auto it = planned.find(pair);
+    if (it == planned.end() || c.least_m < it->second.least_m) return false;
+  }
+  return true;
+}
+
 int FinalApproachStart(const World& world, const std::vector<JointVector>& path, double distance_m) {
   if (path.empty()) throw std::invalid_argument("FinalApproachStart: empty path");
   const int last = static_cast<int>(path.size()) - 1;
@@ -166,8 +209,10 @@ JointVector GraspRun::RunGraspPhases(const std::vector<JointVector>& waypoints, 
     slow.max_velocity *= options_.final_approach_speed;
     slow.max_acceleration *= options_.final_approach_speed;
     std::vector<JointVector> tail(approach.begin() + final_start, approach.end());
-    if (options_.open_before_final_approach) {
-      OpenFingersAhead(&tail);
+    std::vector<JointVector> opened = tail;
+    OpenFingersAhead(&opened);
+    if (options_.open_before_final_approach && OpeningAheadRepairsThePlan(world_, target_, tail, opened)) {
+      tail = opened;
       const TimedPath open_first({q, tail.front()}, limits);
       q = RunPhase("approach", open_first.duration_s(), PathReference(open_first));
     }

@@ -46,6 +46,17 @@ int FinalApproachStart(const World& world, const std::vector<JointVector>& path,
 // on it: the fingers are open from the path's first waypoint on (ExecutionOptions::open_before_final_approach).
 void OpenFingersAhead(std::vector<JointVector>* path);
 
+// Whether the fingers of `changed` (the same waypoints as `plan` with other finger values) should replace the
+// plan's: only when the plan's own sweep penetrates something between its waypoints (CollisionQuery's pairs,
+// `target` the grasped object, sampled 10 points per segment, linear in the joints as TimedPath moves:
+// scene 33's bleach, whose half-open fingertips went 1.2 mm into its face) and `changed`'s does not come
+// nearer where it matters: every pair within its safety margin somewhere on `changed` comes at least as near
+// somewhere on `plan`. A plan that is clear between its waypoints is kept: for scene 10's banana, approached
+// from above, the open fingertips 2 mm above it from the standoff on came down on it, which the plan's
+// closed ones passed (held 1 -> 0 when opened regardless).
+bool OpeningAheadRepairsThePlan(const World& world, const std::string& target, const std::vector<JointVector>& plan,
+                         const std::vector<JointVector>& changed);
+
 // The gripper's widest opening (m): both fingers at their 0.045 m stop.
 constexpr double kMaxFingerOpeningM = 0.09;
 

@@ -45,6 +45,29 @@ TimingLimits CarryLimits(const World& world, const PickAndPlaceOptions& options)
   return l;
 }
 
+}  // namespace
+
+int ReachedPrefix(const World& world, const std::vector<JointVector>& path, const Eigen::Vector3d& delta_m,
+                  double tolerance_m) {
+  if (path.empty()) throw std::invalid_argument("ReachedPrefix: empty path");
+  Kinematics kin(world);
+  const int site = world.FrameSite(world.grasp_frame());
+  kin.SetConfiguration(path.front());
+  const Pose T0 = kin.FramePose(site);
+  const int steps = static_cast<int>(path.size()) - 1;
+  for (int k = 1; k <= steps; ++k) {
+    kin.SetConfiguration(path[k]);
+    const Pose T = kin.FramePose(site);
+    const Eigen::Vector3d want = T0.position + delta_m * static_cast<double>(k) / steps;
+    // Orientation error as the displacement it causes 0.1 m out along the hand (the fingers' length).
+    const double turn = T.rotation.angularDistance(T0.rotation);
+    if ((T.position - want).norm() + 0.1 * turn > tolerance_m) return k;
+  }
+  return steps + 1;
+}
+
+namespace {
+
 // "carry", "swing": the held object to the drop-off beside the robot; returns the final reference.
 JointVector CarryToDropOff(GraspRun& run, const World& world, const std::string& target, const JointVector& q_held,
                            const PickAndPlaceOptions& options) {
@@ -52,9 +75,10 @@ JointVector CarryToDropOff(GraspRun& run, const World& world, const std::string&
   kin.SetConfiguration(q_held);
   const Eigen::Vector3d hand = kin.FramePose(world.FrameSite(world.grasp_frame())).position;
   const TimingLimits limits = CarryLimits(world, options);
-  const TimedPath carry(CartesianWaypoints(world, target, q_held, Eigen::Vector3d(options.drop_off_x_m - hand.x(), 0, 0),
-                                           options.carry_steps),
-                        limits);
+  const Eigen::Vector3d delta(options.drop_off_x_m - hand.x(), 0, 0);
+  std::vector<JointVector> waypoints = CartesianWaypoints(world, target, q_held, delta, options.carry_steps);
+  waypoints.resize(ReachedPrefix(world, waypoints, delta, options.carry_reach_tolerance_m));
+  const TimedPath carry(waypoints, limits);
   JointVector q = run.RunPhase("carry", carry.duration_s(), PathReference(carry));
   const TimedPath swing({q, SwingConfiguration(world, q, options.swing_deg)}, limits);
   return run.RunPhase("swing", swing.duration_s(), PathReference(swing));
@@ -133,6 +157,7 @@ std::string PickAndPlaceOptions::Validate() const {
        {Check(drop_off_x_m >= 0 && drop_off_x_m <= 2, "drop_off_x_m must be in [0, 2] m"),
         Check(swing_deg > 0 && swing_deg <= 120, "swing_deg must be in (0, 120]"),
         Check(carry_steps >= 1, "carry_steps must be >= 1"),
+        Check(carry_reach_tolerance_m > 0, "carry_reach_tolerance_m must be > 0"),
         Check(carry_velocity_scale > 0 && carry_velocity_scale <= 1, "carry_velocity_scale must be in (0, 1]"),
         Check(carry_max_acceleration > 0, "carry_max_acceleration must be > 0"),
         Check(release_retreat_m >= 0 && release_retreat_m <= 0.3, "release_retreat_m must be in [0, 0.3] m"),

@@ -39,6 +39,11 @@ struct PickAndPlaceOptions {
   // acceleration, which the pads' friction must carry besides the weight, and the swing turns the shoulder
   // with the hand ~0.7 m out. At the approach's 2 rad/s^2 that is ~1.4 m/s^2 tangential, enough to twist a
   // drill held off its centre of mass out of the pads; 0.5 rad/s^2 keeps it near 0.35 m/s^2 (< 4 % of g).
+  // The carry ends at its last waypoint the arm reaches (ReachedPrefix): beyond the arm's reach the pose IK
+  // steps of CartesianWaypoints leave the hand short and turned, waypoint to waypoint differently, and
+  // tracking that jerks a held object about (scene 39's scissors, pinched top-down 1.10 m high, were shaken
+  // out 0.1 m before x = 0.78, both orders). The swing then takes it beside the table from there.
+  double carry_reach_tolerance_m = 0.01;  // > 0
   double carry_velocity_scale = 0.25;   // fraction of the URDF velocity limits, (0, 1]
   double carry_max_acceleration = 0.5;  // per joint, rad/s^2 (m/s^2 torso), > 0
   double release_open_s = 0.5;    // finger ramp to fully open (s), > 0
@@ -112,6 +117,14 @@ Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg);
 
 // `waypoints` and grasp_opening_m as ExecuteGrasp's. Throws std::invalid_argument for invalid options, an
 // empty or non-finite plan, an unknown object or a bad opening.
+// How many waypoints of `path` (from path[0], which counts as reached) the arm reaches: path[k] is the
+// Cartesian move's k / (size - 1) of delta_m (world frame, m) from path[0]'s grasping frame at its
+// orientation (CartesianWaypoints); it is reached while the position error plus 0.1 m x the orientation
+// error (rad; the displacement at the fingertips) is within tolerance_m. Throws std::invalid_argument for
+// an empty path.
+int ReachedPrefix(const World& world, const std::vector<JointVector>& path, const Eigen::Vector3d& delta_m,
+                  double tolerance_m);
+
 PickAndPlaceResult ExecutePickAndPlace(const World& world, const std::vector<JointVector>& waypoints,
                                        const std::string& target_object, double grasp_opening_m,
                                        const PickAndPlaceOptions& options = {});

@@ -431,10 +431,35 @@ TEST(PickAndPlaceTest, FingersOpenBeforeTheFinalApproachPassTheStandingBottle) {
   const PickAndPlaceResult held = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, grasp_only);
   EXPECT_TRUE(held.held_after_lift) << held.failure_reason;
   EXPECT_GT(held.execution.object_height_gain_m, 0.2);
+  // The rule that allows it: the plan's final approach (from waypoint 24, the standoff, in the executor's
+  // path that starts at the start configuration) sweeps into the bottle, the opened one does not; the
+  // transit before it is clear, so it is kept as planned.
+  std::vector<JointVector> final_approach(plan.begin() + 23, plan.end()), opened = final_approach;
+  OpenFingersAhead(&opened);
+  EXPECT_TRUE(OpeningAheadRepairsThePlan(*world, "021_bleach_cleanser", final_approach, opened));
+  std::vector<JointVector> transit(plan.begin(), plan.begin() + 20), transit_opened = transit;
+  for (JointVector& q : transit_opened) q.tail<2>().setConstant(0.037);
+  EXPECT_FALSE(OpeningAheadRepairsThePlan(*world, "021_bleach_cleanser", transit, transit_opened));
   PickAndPlaceOptions as_planned = grasp_only;
   as_planned.execution.open_before_final_approach = false;
   const PickAndPlaceResult tipped = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, as_planned);
   EXPECT_FALSE(tipped.held_after_lift);
+}
+
+// The carry ends where the arm stops reaching its Cartesian waypoints: a 1 m forward move of the grasping
+// frame from the start configuration is cut short, a 2 cm one is kept whole. Fails when ReachedPrefix keeps
+// unreachable waypoints (or drops reachable ones).
+TEST(FinalApproachTest, ReachedPrefixCutsTheCarryWhereTheArmStopsReaching) {
+  const std::unique_ptr<World> world = World::Load(10, Arm::kRight);
+  const JointVector q0 = world->start_configuration();
+  const Eigen::Vector3d far(1.0, 0, 0), near(0.02, 0, 0);
+  const std::vector<JointVector> too_far = CartesianWaypoints(*world, "011_banana", q0, far, 20);
+  const int reached = ReachedPrefix(*world, too_far, far, 0.01);
+  EXPECT_GE(reached, 1);
+  EXPECT_LT(reached, 21);
+  const std::vector<JointVector> short_move = CartesianWaypoints(*world, "011_banana", q0, near, 2);
+  EXPECT_EQ(ReachedPrefix(*world, short_move, near, 0.01), 3);
+  EXPECT_THROW(ReachedPrefix(*world, {}, near, 0.01), std::invalid_argument);
 }
 
 TEST(FinalApproachTest, OpenFingersAheadHoldsEachFingersWidestValueFromTheStart) {

@@ -125,6 +125,8 @@ std::vector<TuningFlag> BuildTable() {
       Real("drop-off-x", OPTION(pick_and_place.drop_off_x_m), 0.0, 2.0, "X", "carry target: world x of the grasping frame, m (SceneReplica: 0.78)"),
       Real("swing-deg", OPTION(pick_and_place.swing_deg), 1e-3, 120.0, "A", "shoulder swing outward from straight ahead, deg (SceneReplica: 60)"),
       Int("carry-steps", OPTION(pick_and_place.carry_steps), 1, 1000, "N", "Cartesian waypoints of the carry"),
+      Real("carry-reach-tolerance", OPTION(pick_and_place.carry_reach_tolerance_m), 1e-4, 1.0, "D",
+           "the carry ends at its last waypoint reached within this (position + 0.1 m x orientation error), m"),
       Real("carry-velocity-scale", OPTION(pick_and_place.carry_velocity_scale), 1e-3, 1.0, "S",
            "carry and swing: fraction of the URDF velocity limits"),
       Real("carry-acceleration", OPTION(pick_and_place.carry_max_acceleration), 1e-3, 100.0, "A",
