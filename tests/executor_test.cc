@@ -413,5 +413,73 @@ TEST(PickAndPlaceTest, DrillHungOnAFingerFallsOffWhenTheFingersTurnStraightDown)
   EXPECT_EQ(hung.failure_reason, "still touching a finger after the release");
 }
 
+// Scene 33's standing bleach bottle, planned from the front with the approach 18 deg upward (the all-20
+// run's attempt 33/random/1, both orders alike): the plan opens the fingers over its segment 24 -> 25,
+// where the 0.1 m fingers' tips already reach the bottle's front face, so half-open fingertips push it
+// over onto the pudding box and the tilted bottle is not held between both fingers. Opened at the final
+// approach's first waypoint, the fingers pass either side of it and it is lifted. Fails when the fingers
+// do not open before the final approach.
+TEST(PickAndPlaceTest, FingersOpenBeforeTheFinalApproachPassTheStandingBottle) {
+  const std::unique_ptr<World> world = World::Load(33, Arm::kLeft);
+  const std::vector<JointVector> plan = ReadPlan("approach_bleach_33.txt");
+  ASSERT_EQ(plan.size(), 30u);
+  const double opening = 0.074;
+  PickAndPlaceOptions grasp_only;  // no carry needed: the judgement is at the end of the hold
+  grasp_only.execution.record_fps = 0;
+  grasp_only.release_tilt_deg = 0;
+  grasp_only.release_roll_deg = 0;
+  const PickAndPlaceResult held = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, grasp_only);
+  EXPECT_TRUE(held.held_after_lift) << held.failure_reason;
+  EXPECT_GT(held.execution.object_height_gain_m, 0.2);
+  // The rule that allows it: the plan's final approach (from waypoint 24, the standoff, in the executor's
+  // path that starts at the start configuration) sweeps into the bottle, the opened one does not; the
+  // transit before it is clear, so it is kept as planned.
+  std::vector<JointVector> final_approach(plan.begin() + 23, plan.end()), opened = final_approach;
+  OpenFingersAhead(&opened);
+  EXPECT_TRUE(OpeningAheadRepairsThePlan(*world, "021_bleach_cleanser", final_approach, opened));
+  std::vector<JointVector> transit(plan.begin(), plan.begin() + 20), transit_opened = transit;
+  for (JointVector& q : transit_opened) q.tail<2>().setConstant(0.037);
+  EXPECT_FALSE(OpeningAheadRepairsThePlan(*world, "021_bleach_cleanser", transit, transit_opened));
+  PickAndPlaceOptions as_planned = grasp_only;
+  as_planned.execution.open_before_final_approach = false;
+  const PickAndPlaceResult tipped = ExecutePickAndPlace(*world, plan, "021_bleach_cleanser", opening, as_planned);
+  EXPECT_FALSE(tipped.held_after_lift);
+}
+
+// The carry ends where the arm stops reaching its Cartesian waypoints: a 1 m forward move of the grasping
+// frame from the start configuration is cut short, a 2 cm one is kept whole. Fails when ReachedPrefix keeps
+// unreachable waypoints (or drops reachable ones).
+TEST(FinalApproachTest, ReachedPrefixCutsTheCarryWhereTheArmStopsReaching) {
+  const std::unique_ptr<World> world = World::Load(10, Arm::kRight);
+  const JointVector q0 = world->start_configuration();
+  const Eigen::Vector3d far(1.0, 0, 0), near(0.02, 0, 0);
+  const std::vector<JointVector> too_far = CartesianWaypoints(*world, "011_banana", q0, far, 20);
+  const int reached = ReachedPrefix(*world, too_far, far, 0.01);
+  EXPECT_GE(reached, 1);
+  EXPECT_LT(reached, 21);
+  const std::vector<JointVector> short_move = CartesianWaypoints(*world, "011_banana", q0, near, 2);
+  EXPECT_EQ(ReachedPrefix(*world, short_move, near, 0.01), 3);
+  EXPECT_THROW(ReachedPrefix(*world, {}, near, 0.01), std::invalid_argument);
+}
+
+TEST(FinalApproachTest, OpenFingersAheadHoldsEachFingersWidestValueFromTheStart) {
+  JointVector closed = JointVector::Zero(), half = JointVector::Zero(), open = JointVector::Zero();
+  closed[0] = 0.1, half[0] = 0.2, open[0] = 0.3;  // the torso moves; only the fingers change
+  half[kDof - 2] = 0.02, half[kDof - 1] = 0.036;
+  open[kDof - 2] = 0.039, open[kDof - 1] = 0.03;
+  std::vector<JointVector> path = {closed, half, open};
+  OpenFingersAhead(&path);
+  for (const JointVector& q : path) {
+    EXPECT_DOUBLE_EQ(q[kDof - 2], 0.039);
+    EXPECT_DOUBLE_EQ(q[kDof - 1], 0.036);
+  }
+  EXPECT_DOUBLE_EQ(path[0][0], 0.1);
+  EXPECT_DOUBLE_EQ(path[2][0], 0.3);
+  ExecutionOptions bad;
+  bad.open_before_final_approach = true;
+  bad.final_approach_distance_m = 0;
+  EXPECT_NE(bad.Validate().find("open_before_final_approach"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace switchopt
