@@ -121,7 +121,7 @@ std::map<std::pair<int, int>, PairClearance> SweepClearances(Kinematics& kin, co
 }  // namespace
 
 bool OpeningAheadRepairsThePlan(const World& world, const std::string& target, const std::vector<JointVector>& plan,
-                         const std::vector<JointVector>& changed) {
+                                const std::vector<JointVector>& changed) {
   Kinematics kin(world);
   const CollisionQuery query(world, CollisionMargins{}, target);
   const auto planned = SweepClearances(kin, query, plan);

@@ -55,7 +55,7 @@ void OpenFingersAhead(std::vector<JointVector>* path);
 // from above, the open fingertips 2 mm above it from the standoff on came down on it, which the plan's
 // closed ones passed (held 1 -> 0 when opened regardless).
 bool OpeningAheadRepairsThePlan(const World& world, const std::string& target, const std::vector<JointVector>& plan,
-                         const std::vector<JointVector>& changed);
+                                const std::vector<JointVector>& changed);
 
 // The gripper's widest opening (m): both fingers at their 0.045 m stop.
 constexpr double kMaxFingerOpeningM = 0.09;
