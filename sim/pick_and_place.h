@@ -115,8 +115,6 @@ Eigen::AngleAxisd ReleaseRoll(const Eigen::Matrix3d& frame, double max_roll_deg)
 // from `approach` (world unit vector) to straight down if that is less; angle 0 for a hand pointing down.
 Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg);
 
-// `waypoints` and grasp_opening_m as ExecuteGrasp's. Throws std::invalid_argument for invalid options, an
-// empty or non-finite plan, an unknown object or a bad opening.
 // How many waypoints of `path` (from path[0], which counts as reached) the arm reaches: path[k] is the
 // Cartesian move's k / (size - 1) of delta_m (world frame, m) from path[0]'s grasping frame at its
 // orientation (CartesianWaypoints); it is reached while the position error plus 0.1 m x the orientation
@@ -125,6 +123,8 @@ Eigen::AngleAxisd ReleaseTilt(const Eigen::Vector3d& approach, double tilt_deg);
 int ReachedPrefix(const World& world, const std::vector<JointVector>& path, const Eigen::Vector3d& delta_m,
                   double tolerance_m);
 
+// `waypoints` and grasp_opening_m as ExecuteGrasp's. Throws std::invalid_argument for invalid options, an
+// empty or non-finite plan, an unknown object or a bad opening.
 PickAndPlaceResult ExecutePickAndPlace(const World& world, const std::vector<JointVector>& waypoints,
                                        const std::string& target_object, double grasp_opening_m,
                                        const PickAndPlaceOptions& options = {});

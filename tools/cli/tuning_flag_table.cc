@@ -120,7 +120,7 @@ std::vector<TuningFlag> BuildTable() {
       Real("final-approach-speed", OPTION(pick_and_place.execution.final_approach_speed), 1e-3, 1.0, "S",
            "that final approach: fraction of the approach's velocity and acceleration limits"),
       Switch("open-before-final-approach", OPTION(pick_and_place.execution.open_before_final_approach),
-             "1: the fingers open at the final approach's first waypoint before the arm moves in; 0: as the plan opens them"),
+             "1: where the plan's fingers sweep into something, they open at the final approach's first waypoint before the arm moves in; 0: as the plan opens them"),
       Real("lift-height", OPTION(pick_and_place.execution.lift_height_m), 0.01, 0.5, "H", "lift of the grasping frame, m (SceneReplica: 0.25)"),
       Real("drop-off-x", OPTION(pick_and_place.drop_off_x_m), 0.0, 2.0, "X", "carry target: world x of the grasping frame, m (SceneReplica: 0.78)"),
       Real("swing-deg", OPTION(pick_and_place.swing_deg), 1e-3, 120.0, "A", "shoulder swing outward from straight ahead, deg (SceneReplica: 60)"),
