@@ -4,10 +4,7 @@
 // is grasp_set_cache_test's and arm_trial_test's subject.
 #pragma once
 
-#include <chrono>
-
 #include "planner/trial/trial.h"
-#include "sim/worker_pool.h"
 
 namespace switchopt::testing {
 
@@ -21,8 +18,7 @@ class SharedGraspTrials {
   // of a grasp set), else through RunTrial itself.
   TrialResult Run(const TrialOptions& o) const {
     if (o.scene != key_.scene || GraspSetKey(o) != GraspSetKey(key_)) return RunTrial(world_, o);
-    WorkerPool pool(o.ResolvedThreads());
-    return RunTrialOnGrasps(world_, o, grasps_, std::chrono::steady_clock::now(), pool);
+    return RunTrial(world_, o, grasps_);
   }
 
   const GraspSet& grasps() const { return grasps_; }

@@ -128,7 +128,10 @@ std::string GraspSetKey(const TrialOptions& o) {
 }
 
 TrialResult RunTrial(const World& world, const TrialOptions& options) {
-  const GraspSet grasps = TrialGraspSet(world, options);
+  return RunTrial(world, options, TrialGraspSet(world, options));
+}
+
+TrialResult RunTrial(const World& world, const TrialOptions& options, const GraspSet& grasps) {
   WorkerPool pool(options.ResolvedThreads());
   return RunTrialOnGrasps(world, options, grasps, std::chrono::steady_clock::now(), pool);
 }

@@ -23,6 +23,8 @@ struct NoReachableGrasp : std::runtime_error {
 // The World must have options.problem.query_distance_m as its query distance. Throws std::invalid_argument
 // for invalid options or an unknown object, NoReachableGrasp when no candidate passes IK.
 TrialResult RunTrial(const World& world, const TrialOptions& options);
+// The same on a given grasp set (options' scene, object and GraspSetKey must be the set's), timed from the call.
+TrialResult RunTrial(const World& world, const TrialOptions& options, const GraspSet& grasps);
 // The same on a given grasp set, with times measured from `start` (which may lie before the call: the
 // dual-arm trial measures both arms from one start), its parallel loops on `pool` (at most
 // options.threads of its threads: the dual-arm trial shares one pool between the arms). With a `stop`
