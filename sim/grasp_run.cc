@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "models/pose_math.h"
 #include "sim/collision_query.h"
@@ -209,12 +210,14 @@ JointVector GraspRun::RunGraspPhases(const std::vector<JointVector>& waypoints, 
     slow.max_velocity *= options_.final_approach_speed;
     slow.max_acceleration *= options_.final_approach_speed;
     std::vector<JointVector> tail(approach.begin() + final_start, approach.end());
-    std::vector<JointVector> opened = tail;
-    OpenFingersAhead(&opened);
-    if (options_.open_before_final_approach && OpeningAheadRepairsThePlan(world_, target_, tail, opened)) {
-      tail = opened;
-      const TimedPath open_first({q, tail.front()}, limits);
-      q = RunPhase("approach", open_first.duration_s(), PathReference(open_first));
+    if (options_.open_before_final_approach) {
+      std::vector<JointVector> opened = tail;
+      OpenFingersAhead(&opened);
+      if (OpeningAheadRepairsThePlan(world_, target_, tail, opened)) {
+        tail = std::move(opened);
+        const TimedPath open_first({q, tail.front()}, limits);
+        q = RunPhase("approach", open_first.duration_s(), PathReference(open_first));
+      }
     }
     const TimedPath final_approach(tail, slow);
     q = RunPhase("approach", final_approach.duration_s(), PathReference(final_approach));
