@@ -496,8 +496,18 @@ TEST(BenchCommandTest, SmallBenchEndToEndHasEveryMethodInTheTable) {
     EXPECT_EQ(j["history"].empty(), j["method"].get<std::string>().rfind("ompl", 0) == 0) << key;
     EXPECT_GT(j["joint_path_length"].get<double>(), 0) << key;
   }
-  // Every method of one trial index starts from the same target.
-  EXPECT_EQ(results.at("10/035_power_drill/single/1")["initial_target"], results.at("10/035_power_drill/switchopt/1")["initial_target"]);
+  // Every method of one trial index starts each arm from the same target (initial_target is the answer's
+  // arm's, so compare where both methods answered with the same arm).
+  int compared = 0;
+  for (const std::string object : {"035_power_drill", "005_tomato_soup_can"})
+    for (const std::string trial : {"0", "1"}) {
+      const json& single = results.at("10/" + object + "/single/" + trial);
+      const json& switchopt = results.at("10/" + object + "/switchopt/" + trial);
+      if (single["arm"] != switchopt["arm"]) continue;
+      EXPECT_EQ(single["initial_target"], switchopt["initial_target"]) << object << " " << trial;
+      ++compared;
+    }
+  EXPECT_GE(compared, 1);
 
   const RunResult report = RunCli("report " + dir, dir);
   ASSERT_EQ(report.code, 0) << report.err;

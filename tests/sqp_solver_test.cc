@@ -48,6 +48,14 @@ class SqpSolverTest : public ::testing::Test {
   Trajectory seed_;
 };
 
+// The subproblem settings before the warm LM radius became the default: Ceres' own start afresh, 5 iterations.
+SqpOptions CeresOwnLmStart(SqpOptions o) {
+  o.subproblem_initial_radius = 1e4;
+  o.subproblem_warm_radius = false;
+  o.subproblem_iterations = 5;
+  return o;
+}
+
 // The solver as the trial uses it: solve with a recorder, then the trial's own path repair (RepairPath:
 // constrain the samples where the straight segments of the answer collide, solve on) until the path check
 // passes. The SQP's summary accounts for every step.
@@ -114,33 +122,50 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
   }
 }
 
-// Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh; the default) overshoots around
-// the post: steps are rejected and the trust box shrinks. Started at radius 1 and then at the previous
-// solve's final radius, LM solves the subproblems closer to their optimum, so the same solve needs fewer
-// SQP steps and rejects fewer (measured: 15 steps against 34). A fixed radius of 1 without the warm start
-// crawls (300 steps, max_steps); a warm start from 1e4 took 64.
-TEST_F(SqpSolverTest, WarmLmRadiusFromOneNeedsFewerStepsThanCeresDefaultStart) {
-  SqpOptions warm = sqp_;
-  warm.subproblem_initial_radius = 1.0;
-  warm.subproblem_warm_radius = true;
-  SqpSolver before(*world_, problem_, sqp_, "");
+// Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh, 5 iterations: the old default)
+// overshoots around the post: half of its LM iterations are rejected (steps into hinges the model ignored).
+// The default starts at radius 10 and then at the previous solve's final radius, so LM damps where the
+// trust box binds and rejects a far smaller share of its iterations.
+TEST_F(SqpSolverTest, WarmLmRadiusRejectsFewerLmIterationsThanCeresOwnStart) {
+  SqpSolver before(*world_, problem_, CeresOwnLmStart(sqp_), "");
   before.Init(target_, seed_);
-  const SolveSummary b = before.SolveUntilStagnation();
-  SqpSolver now(*world_, problem_, warm, "");
+  const SqpStatistics b = before.SolveUntilStagnation().statistics;
+  SqpSolver now(*world_, problem_, sqp_, "");
   now.Init(target_, seed_);
   const SolveSummary n = now.SolveUntilStagnation();
-  EXPECT_GT(b.statistics.rejected_steps, 0) << "Gauss-Newton-like steps should overshoot around the post";
-  EXPECT_LT(n.statistics.rejected_steps, b.statistics.rejected_steps);
-  EXPECT_LT(n.steps, b.steps) << b.termination << " / " << n.termination;
+  const double share_before = b.lm_rejected / double(b.lm_iterations);
+  const double share_now = n.statistics.lm_rejected / double(n.statistics.lm_iterations);
+  EXPECT_GT(share_before, 0.3) << "Gauss-Newton-like LM steps should overshoot around the post";
+  EXPECT_LT(share_now, 0.5 * share_before);
   EXPECT_EQ(n.termination, "converged") << n.message;
 }
 
-// The Ceres work counters add up per solve, and the line-search cap reaches Ceres: on the post's steps the
-// projected line search runs out at the default cap (most of a solve's residual evaluations); capped at 3,
-// no search makes more than 3 contractions per LM iteration; at 0 there is no line search at all.
+// With a carried LM radius, a convexification ends on "no predicted improvement" only after a solve from
+// the initial radius predicted none. From radius 3 the carried radius grows on the post's steps, and the
+// solve's end needed retries from 3; without warm radii every solve starts at the initial radius and there
+// is nothing to retry.
+TEST_F(SqpSolverTest, ConvexificationEndsOnlyOnASolveFromTheInitialLmRadius) {
+  SqpOptions o = sqp_;
+  o.subproblem_initial_radius = 3.0;
+  SqpSolver warm(*world_, problem_, o, "");
+  warm.Init(target_, seed_);
+  const SolveSummary w = warm.SolveUntilStagnation();
+  ASSERT_EQ(w.termination, "converged") << w.message;
+  ASSERT_NE(w.message.find("predicted an improvement"), std::string::npos) << w.message;
+  EXPECT_GE(w.statistics.cold_lm_retries, 1);
+  o.subproblem_warm_radius = false;
+  SqpSolver fresh(*world_, problem_, o, "");
+  fresh.Init(target_, seed_);
+  EXPECT_EQ(fresh.SolveUntilStagnation().statistics.cold_lm_retries, 0);
+}
+
+// The Ceres work counters add up per solve, and the line-search cap reaches Ceres: from Ceres' own LM start
+// (radius 1e4 afresh, 5 iterations), on the post's steps the projected line search runs out at Ceres' cap
+// of 20 (most of a solve's residual evaluations); capped at 3, no search makes more than 3 contractions per
+// LM iteration; at 0 there is no line search at all.
 TEST_F(SqpSolverTest, LineSearchCapBoundsCeresContractionsAndEvaluations) {
   auto solve = [&](int cap) {
-    SqpOptions o = sqp_;
+    SqpOptions o = CeresOwnLmStart(sqp_);
     o.subproblem_line_search_iterations = cap;
     SqpSolver solver(*world_, problem_, o, "");
     solver.Init(target_, seed_);
@@ -149,7 +174,7 @@ TEST_F(SqpSolverTest, LineSearchCapBoundsCeresContractionsAndEvaluations) {
   const SqpStatistics full = solve(20), capped = solve(3), none = solve(0);
   for (const SqpStatistics* s : {&full, &capped, &none}) {
     EXPECT_GT(s->subproblem_solves, 0);
-    EXPECT_LE(s->lm_iterations, s->subproblem_solves * sqp_.subproblem_iterations);
+    EXPECT_LE(s->lm_iterations, s->subproblem_solves * CeresOwnLmStart(sqp_).subproblem_iterations);
     EXPECT_LE(s->lm_rejected, s->lm_iterations);
     // One evaluation per LM candidate, one more per line-search trial beyond the candidate's own.
     EXPECT_GE(s->residual_evaluations, s->lm_iterations);

@@ -54,6 +54,9 @@ TEST(TrialResultJson, BaselineResultReadsAndWritesBackUnchanged) {
     EXPECT_EQ(arm["status"], "");
     for (const std::string& key : added_arm_keys) EXPECT_EQ(arm.erase(key), 1u) << key;
   }
+  // So is the solve's count of cold LM retries (0).
+  EXPECT_EQ(written["solve"]["cold_lm_retries"], 0);
+  written["solve"].erase("cold_lm_retries");
   for (const auto& [key, value] : baseline.items())  // key by key, so a failure names the key
     EXPECT_EQ(written.value(key, json()).dump(), value.dump()) << key;
   for (const auto& [key, value] : written.items()) EXPECT_TRUE(baseline.contains(key)) << key << " is new";

@@ -39,8 +39,8 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
   return opts;
 }
 
-// SqpOptions::subproblem_warm_radius keeps the carried LM radius within these.
-constexpr double kMinWarmRadius = 1e-3, kMaxWarmRadius = 1e6;
+// SqpOptions::subproblem_warm_radius carries the LM radius up to this at most.
+constexpr double kMaxWarmRadius = 1e6;
 
 using Clock = std::chrono::steady_clock;
 
@@ -298,12 +298,13 @@ double SqpSolver::SolveSubproblem(Trajectory* x_new) {
   subproblem_failure_.clear();
   ++statistics_.subproblem_solves;
   const Clock::time_point t0 = Clock::now();
-  ceres_options_.initial_trust_region_radius = lm_radius_;
+  ceres_options_.initial_trust_region_radius = lm_radius_used_ = lm_radius_;
   ceres::Solve(ceres_options_, &sub->problem, &summary);
   statistics_.subproblem_ms += MsSince(t0);
   CountCeresWork(summary, &statistics_);
   if (options_.subproblem_warm_radius && !summary.iterations.empty())
-    lm_radius_ = std::clamp(summary.iterations.back().trust_region_radius, kMinWarmRadius, kMaxWarmRadius);
+    lm_radius_ = std::clamp(summary.iterations.back().trust_region_radius, options_.subproblem_initial_radius,
+                            std::max(options_.subproblem_initial_radius, kMaxWarmRadius));
   *x_new = sub->x;
   // The model's predicted improvement of phi: Ceres' cost is exactly the model (affine costs + penalty *
   // squared linearized hinges).
@@ -345,6 +346,14 @@ StepResult SqpSolver::Step() {
     Trajectory x_new;
     const double approx_improve = SolveSubproblem(&x_new);
     const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
+    if (approx_improve < min_improve && lm_radius_used_ != options_.subproblem_initial_radius &&
+        subproblem_failure_.empty()) {
+      // A carried LM radius may have shrunk so far that a few LM iterations barely move: the convexification
+      // ends only on a subproblem solved from the initial radius (SqpOptions::subproblem_warm_radius).
+      lm_radius_ = options_.subproblem_initial_radius;
+      ++statistics_.cold_lm_retries;
+      continue;
+    }
     if (approx_improve < min_improve) {
       // A failed Ceres solve predicts nothing: it ends the convexification like no predicted improvement,
       // and the message says which it was.

@@ -40,8 +40,14 @@ struct SqpOptions {
   double penalty_increase_ratio = 10.0;
   int max_penalty_increases = 5;
   double constraint_tolerance_m = 1e-4;
-  int subproblem_iterations = 5;         // Ceres LM iterations per subproblem: inexact solves are fine (the SQP
-                                         // re-linearizes); 5 beat 3, 10 and 20 on the obstacle test (merit and time)
+  // Ceres LM iterations per subproblem: inexact solves are fine (the SQP re-linearizes). Project choice,
+  // together with the LM start below (2026-12-17, `bench --methods switchopt,single --trials 6 --seed0 9500
+  // --jobs 1`, 150 trials per method, against Ceres' own start afresh with 5 iterations, the old default;
+  // planner/PERFORMANCE.md, "Warm LM radius by default"): SwitchOpt 137 -> 138 successes, median time to
+  // finish 189 -> 86 ms, best merit per pair 1.04x (geometric mean); Single-Goal 132 -> 137, 210 -> 60 ms,
+  // 0.88x. With 2 iterations SwitchOpt's best merits were 1.10x; letting the carried radius fall below the
+  // initial one made the SQP crawl on some pairs (90th percentile of steps 1.6x).
+  int subproblem_iterations = 3;
   // Ceres' projected line search after each LM step (the trust box and joint limits are parameter bounds):
   // "bisection", "quadratic" or "cubic" (Ceres' default). Project choice: bisection needs no gradients at
   // trial points; on 112 SwitchOpt trials it took the median from 115 to 74 iterations and 558 to 385 ms,
@@ -57,17 +63,19 @@ struct SqpOptions {
   int subproblem_line_search_iterations = 20;
   // Ceres LM's initial trust-region radius per subproblem (Solver::Options::initial_trust_region_radius, in
   // Ceres' Jacobi-scaled units: LM's damping starts at 1 / radius times the diagonal of the scaled J'J).
-  // Default Ceres' own 1e4, nearly Gauss-Newton: its steps leave the trust box and switch on hinges the
-  // model ignored; on BM_SqpStep's steps half of its LM iterations are rejected (2.55 of 5 successful) and
-  // a 5-iteration solve reaches 31 % of the decrease of the subproblem's optimum (200 iterations). Radius 1
-  // with subproblem_warm_radius: 4.2 of 5 successful, 98 %, and a third fewer SQP steps on 25 pairs; it is
-  // not the default because it fails tests whose outcome hangs on the SQP's path (planner/PERFORMANCE.md, "The SQP step").
-  double subproblem_initial_radius = 1e4;
+  // Ceres' own 1e4 is nearly Gauss-Newton: its steps leave the trust box and switch on hinges the model
+  // ignored; on BM_SqpStep's steps half of its LM iterations were rejected (2.55 of 5 successful) and a
+  // 5-iteration solve reached 31 % of the decrease of the subproblem's optimum (200 iterations). Project
+  // choice 10, with subproblem_warm_radius (see subproblem_iterations for the measurement).
+  double subproblem_initial_radius = 10.0;
   // Whether each subproblem after the first of an Init / SetTrajectory starts Ceres LM at the radius the
-  // previous solve ended with (kept within [1e-3, 1e6]) instead of at subproblem_initial_radius. From a
-  // small radius, LM learns to damp where the trust box binds and grows toward Gauss-Newton near
-  // convergence; a fixed radius of 1 never does (the obstacle test crawls for 300 steps).
-  bool subproblem_warm_radius = false;
+  // previous solve ended with, when that is larger (up to 1e6), instead of at subproblem_initial_radius: LM
+  // grows toward Gauss-Newton where its steps succeed and keeps that from solve to solve, and never starts
+  // more damped than the initial radius (a radius carried downward shrank until steps barely moved and the
+  // SQP crawled). A solve from a carried radius that predicts less than the SQP's minimum improvement is
+  // repeated from subproblem_initial_radius (SqpStatistics::cold_lm_retries): only a solve from the initial
+  // radius ends a convexification, as without warm radii.
+  bool subproblem_warm_radius = true;
   // Ceres' function_tolerance per subproblem: LM stops once an iteration would lower the model by less than
   // this fraction of its cost, and drops that iteration's step. At 1e-3 (2.4 instead of 5 LM iterations per
   // solve) or 1e-4 the SQP stopped early on steps it still needed: on 25 pairs SwitchOpt's median best merit
@@ -177,6 +185,7 @@ class SqpSolver {
   Snapshot best_;
   double trust_box_ = 0, penalty_ = 0;
   double lm_radius_ = 0;                  // Ceres LM's radius for the next subproblem (Reset sets the initial)
+  double lm_radius_used_ = 0;             // the radius the last subproblem started from
   int penalty_increases_ = 0, steps_ = 0;
   bool converged_ = false;
   std::string convergence_message_, subproblem_failure_;

@@ -12,6 +12,8 @@ struct SqpStatistics {
   int subproblem_solves = 0;    // Ceres solves: accepted + rejected + those that predicted no improvement
   int subproblem_failures = 0;  // Ceres solves that ended in FAILURE (the step then counts as no predicted improvement)
   int penalty_increases = 0;    // convexifications that ended with constraints violated and the penalty raised
+  int cold_lm_retries = 0;      // subproblems solved again from the initial LM radius before a convexification
+                                // could end on a carried radius's small prediction (SqpOptions::subproblem_warm_radius)
   double linearize_ms = 0;      // building subproblems: kinematics, Jacobians, collision gradients (wall clock)
   double subproblem_ms = 0;     // inside ceres::Solve (wall clock)
   double evaluate_ms = 0;       // exact merits of subproblem solutions and of every (re)start (wall clock)
@@ -34,6 +36,7 @@ struct SqpStatistics {
     d.subproblem_solves = subproblem_solves - before.subproblem_solves;
     d.subproblem_failures = subproblem_failures - before.subproblem_failures;
     d.penalty_increases = penalty_increases - before.penalty_increases;
+    d.cold_lm_retries = cold_lm_retries - before.cold_lm_retries;
     d.linearize_ms = linearize_ms - before.linearize_ms;
     d.subproblem_ms = subproblem_ms - before.subproblem_ms;
     d.evaluate_ms = evaluate_ms - before.evaluate_ms;
@@ -57,6 +60,7 @@ struct SqpStatistics {
     s.subproblem_solves += other.subproblem_solves;
     s.subproblem_failures += other.subproblem_failures;
     s.penalty_increases += other.penalty_increases;
+    s.cold_lm_retries += other.cold_lm_retries;
     s.linearize_ms += other.linearize_ms;
     s.subproblem_ms += other.subproblem_ms;
     s.evaluate_ms += other.evaluate_ms;

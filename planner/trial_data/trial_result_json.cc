@@ -107,6 +107,7 @@ struct JsonFields<SolveRecord> {
     visit("subproblem_solves", s.statistics.subproblem_solves);
     visit("subproblem_failures", s.statistics.subproblem_failures);
     visit("penalty_increases", s.statistics.penalty_increases);
+    visit("cold_lm_retries", s.statistics.cold_lm_retries, JsonKey::kOptional);  // since the warm LM default
     visit("linearize_ms", s.statistics.linearize_ms);
     visit("subproblem_ms", s.statistics.subproblem_ms);
     visit("evaluate_ms", s.statistics.evaluate_ms);

@@ -239,15 +239,15 @@ void SqpSteps(benchmark::State& state, const SqpOptions& options) {
 }
 void BM_SqpStep(benchmark::State& state) { SqpSteps(state, SqpOptions{}); }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
-// The same with Ceres LM started at radius 1 and then at each previous solve's final radius (not the default:
-// README, "The SQP step").
-void BM_SqpStepWarmLm(benchmark::State& state) {
+// The same with the old default: Ceres' own LM start (radius 1e4) afresh every solve, 5 LM iterations.
+void BM_SqpStepCeresLmStart(benchmark::State& state) {
   SqpOptions o;
-  o.subproblem_initial_radius = 1.0;
-  o.subproblem_warm_radius = true;
+  o.subproblem_initial_radius = 1e4;
+  o.subproblem_warm_radius = false;
+  o.subproblem_iterations = 5;
   SqpSteps(state, o);
 }
-BENCHMARK(BM_SqpStepWarmLm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SqpStepCeresLmStart)->Unit(benchmark::kMillisecond);
 // The same with Ceres' projected line search capped at 10 trial points instead of 20 (not the default:
 // README, "The SQP step").
 void BM_SqpStepLineSearch10(benchmark::State& state) {

@@ -76,7 +76,7 @@ std::vector<TuningFlag> BuildTable() {
       Real("stagnation-rel", OPTION(sqp.stagnation_rel), 0.0, 1.0, "R", "stagnation: improvement below this fraction of the best merit"),
       Int("subproblem-iterations", OPTION(sqp.subproblem_iterations), 1, 1000, "N", "Ceres LM iterations per subproblem"),
       Real("subproblem-radius", OPTION(sqp.subproblem_initial_radius), 1e-6, 1e16, "R", "Ceres LM's initial trust-region radius per subproblem"),
-      Switch("subproblem-warm-radius", OPTION(sqp.subproblem_warm_radius), "1: each subproblem starts Ceres LM at the previous one's final radius; 0: always at --subproblem-radius"),
+      Switch("subproblem-warm-radius", OPTION(sqp.subproblem_warm_radius), "1: each subproblem starts Ceres LM at the previous one's final radius when larger than --subproblem-radius; 0: always at --subproblem-radius"),
       Real("subproblem-ftol", OPTION(sqp.subproblem_function_tolerance), 0.0, 0.999, "F", "Ceres LM stops once an iteration lowers the subproblem's cost by less than this fraction"),
       Text("subproblem-line-search", OPTION(sqp.subproblem_line_search), "bisection|quadratic|cubic", "Ceres' line search after each LM step"),
       Int("subproblem-line-search-iterations", OPTION(sqp.subproblem_line_search_iterations), 0, 100, "N", "most trial steps of that line search (0: none)"),
