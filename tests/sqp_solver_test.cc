@@ -124,8 +124,8 @@ TEST_F(SqpSolverTest, ReachesGoalAroundObstacleWithNonIncreasingMerit) {
 
 // Ceres' own LM start (radius 1e4, nearly Gauss-Newton, every solve afresh, 5 iterations: the old default)
 // overshoots around the post: half of its LM iterations are rejected (steps into hinges the model ignored).
-// The default starts at radius 10 and then at the previous solve's final radius, so LM damps where the
-// trust box binds and rejects a far smaller share of its iterations.
+// The default starts at radius 10 and then at the larger of 10 and the previous solve's final radius, so LM
+// damps where the trust box binds and rejects a far smaller share of its iterations.
 TEST_F(SqpSolverTest, WarmLmRadiusRejectsFewerLmIterationsThanCeresOwnStart) {
   SqpSolver before(*world_, problem_, CeresOwnLmStart(sqp_), "");
   before.Init(target_, seed_);

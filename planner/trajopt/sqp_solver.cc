@@ -348,8 +348,8 @@ StepResult SqpSolver::Step() {
     const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
     if (approx_improve < min_improve && lm_radius_used_ != options_.subproblem_initial_radius &&
         subproblem_failure_.empty()) {
-      // A carried LM radius may have shrunk so far that a few LM iterations barely move: the convexification
-      // ends only on a subproblem solved from the initial radius (SqpOptions::subproblem_warm_radius).
+      // From a carried (larger) LM radius a few iterations may overshoot and predict little: the
+      // convexification ends only on a subproblem solved from the initial radius (SqpOptions::subproblem_warm_radius).
       lm_radius_ = options_.subproblem_initial_radius;
       ++statistics_.cold_lm_retries;
       continue;
