@@ -298,7 +298,7 @@ double SqpSolver::SolveSubproblem(Trajectory* x_new) {
   subproblem_failure_.clear();
   ++statistics_.subproblem_solves;
   const Clock::time_point t0 = Clock::now();
-  ceres_options_.initial_trust_region_radius = lm_radius_used_ = lm_radius_;
+  ceres_options_.initial_trust_region_radius = lm_radius_;
   ceres::Solve(ceres_options_, &sub->problem, &summary);
   statistics_.subproblem_ms += MsSince(t0);
   CountCeresWork(summary, &statistics_);
@@ -346,7 +346,8 @@ StepResult SqpSolver::Step() {
     Trajectory x_new;
     const double approx_improve = SolveSubproblem(&x_new);
     const double min_improve = std::max(options_.min_approx_improve, options_.min_approx_improve_frac * phi_old);
-    if (approx_improve < min_improve && lm_radius_used_ != options_.subproblem_initial_radius &&
+    // ceres_options_.initial_trust_region_radius: the radius this subproblem started from.
+    if (approx_improve < min_improve && ceres_options_.initial_trust_region_radius != options_.subproblem_initial_radius &&
         subproblem_failure_.empty()) {
       // From a carried (larger) LM radius a few iterations may overshoot and predict little: the
       // convexification ends only on a subproblem solved from the initial radius (SqpOptions::subproblem_warm_radius).

@@ -185,7 +185,6 @@ class SqpSolver {
   Snapshot best_;
   double trust_box_ = 0, penalty_ = 0;
   double lm_radius_ = 0;                  // Ceres LM's radius for the next subproblem (Reset sets the initial)
-  double lm_radius_used_ = 0;             // the radius the last subproblem started from
   int penalty_increases_ = 0, steps_ = 0;
   bool converged_ = false;
   std::string convergence_message_, subproblem_failure_;
