@@ -131,17 +131,14 @@ void ExactContact(const mjModel* m, const mjData* d, int a, int b, ContactPair* 
 
 }  // namespace
 
-// The pair's distance as primitive_distance.h explains: MuJoCo's capsule-box distance saturates at -radius
-// once the axis is inside the box, and its cylinder distances are libccd estimates.
+// The pair's distance as sim/query_pairs.h's PairDistance says.
 bool CollisionQuery::PairContact(const mjData* d, const QueryPair& q, double margin, ContactPair* p) const {
   const mjModel* m = world_.model();
   if (q.distance == PairDistance::kExact) {
     ExactContact(m, d, q.geom_a, q.geom_b, p);
     if (p->distance_m > margin) return false;
-  } else {
-    if (!MujocoContact(m, d, q.geom_a, q.geom_b, margin, p)) return false;
-    if (q.distance == PairDistance::kMujocoExactIfPenetrating && p->distance_m < 0.0)
-      ExactContact(m, d, q.geom_a, q.geom_b, p);
+  } else if (!MujocoContact(m, d, q.geom_a, q.geom_b, margin, p)) {
+    return false;
   }
   p->geom_a = q.geom_a;
   p->geom_b = q.geom_b;

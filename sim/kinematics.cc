@@ -22,12 +22,32 @@ Kinematics::Kinematics(const World& world) : world_(world), data_(world.NewData(
   const auto& adr = world.planned_qpos();
   for (int i = 0; i < kDof; ++i) q_[i] = data_->qpos[adr[i]];
   mj_kinematics(m, data_.get());  // every pose at the start configuration; the unmoved ones stay
+  RecordTranslationReference();
+}
+
+void Kinematics::RecordTranslationReference() {
+  const mjData* d = data_.get();
+  q_reference_ = q_;
+  for (int c = 0; c < kDof; ++c) slide_axis_[c] = Eigen::Map<const Eigen::Vector3d>(d->xaxis + 3 * joint_[c]);
+  auto positions = [&](const std::vector<int>& ids, const mjtNum* x) {
+    std::vector<Eigen::Vector3d> out;
+    for (int i : ids) out.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+    return out;
+  };
+  translated_.reference_body = positions(translated_.bodies, d->xpos);
+  translated_.reference_inertial = positions(translated_.bodies, d->xipos);
+  translated_.reference_anchor = positions(translated_.joints, d->xanchor);
+  translated_.reference_geom = positions(translated_.geoms, d->geom_xpos);
+  translated_.reference_site = positions(translated_.sites, d->site_xpos);
 }
 
 void Kinematics::IndexMovedBodies() {
   const mjModel* m = world_.model();
   columns_.assign(m->nbody, 0);
-  std::vector<bool> moved(m->nbody, false);
+  std::vector<bool> moved(m->nbody, false), translated(m->nbody, false);
+  std::uint32_t slide_columns = 0;
+  for (int c = 0; c < kDof; ++c)
+    if (!hinge_[c]) slide_columns |= 1u << c;
   for (int b = 1; b < m->nbody; ++b) {  // MuJoCo numbers a parent before its children
     const int parent = m->body_parentid[b];
     columns_[b] = columns_[parent];
@@ -35,7 +55,21 @@ void Kinematics::IndexMovedBodies() {
       if (m->jnt_bodyid[joint_[c]] == b) columns_[b] |= 1u << c;
     moved[b] = columns_[b] != 0;
     if (!moved[b]) continue;
-    moved_bodies_.push_back(b);
+    if ((columns_[b] & ~slide_columns) == 0) {  // only slides above: its pose translates (see the header)
+      translated[b] = true;
+      translated_.bodies.push_back(b);
+      translated_.columns.push_back(columns_[b]);
+      // A joint's anchor moves with the slides above it, not with its own or its body's later joints.
+      std::uint32_t above = columns_[parent];
+      for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+        translated_.joints.push_back(j);
+        translated_.joint_columns.push_back(above);
+        for (int c = 0; c < kDof; ++c)
+          if (joint_[c] == j) above |= 1u << c;
+      }
+    } else {
+      moved_bodies_.push_back(b);
+    }
     if (m->body_mocapid[b] >= 0) incremental_ = false;
     for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j)
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) incremental_ = false;
@@ -43,14 +77,26 @@ void Kinematics::IndexMovedBodies() {
   // Inertial frames cost a quarter of an update and nothing reads them but geoms and sites placed in them.
   needs_inertial_.assign(m->nbody, false);
   for (int g = 0; g < m->ngeom; ++g) {
-    if (!moved[m->geom_bodyid[g]]) continue;
+    const int b = m->geom_bodyid[g];
+    if (!moved[b]) continue;
+    if (translated[b]) {
+      translated_.geoms.push_back(g);
+      translated_.geom_columns.push_back(columns_[b]);
+      continue;
+    }
     moved_geoms_.push_back(g);
-    if (m->geom_sameframe[g] == 2) needs_inertial_[m->geom_bodyid[g]] = true;
+    if (m->geom_sameframe[g] == 2) needs_inertial_[b] = true;
   }
   for (int s = 0; s < m->nsite; ++s) {
-    if (!moved[m->site_bodyid[s]]) continue;
+    const int b = m->site_bodyid[s];
+    if (!moved[b]) continue;
+    if (translated[b]) {
+      translated_.sites.push_back(s);
+      translated_.site_columns.push_back(columns_[b]);
+      continue;
+    }
     moved_sites_.push_back(s);
-    if (m->site_sameframe[s] == 2) needs_inertial_[m->site_bodyid[s]] = true;
+    if (m->site_sameframe[s] == 2) needs_inertial_[b] = true;
   }
 }
 
@@ -64,6 +110,7 @@ void Kinematics::SetConfiguration(const JointVector& q) {
     mj_kinematics(m, d);
     return;
   }
+  Translate();  // first: the bodies UpdateBody composes may hang below translated ones
   for (int b : moved_bodies_) UpdateBody(b);
   for (int g : moved_geoms_)
     mj_local2Global(d, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g, m->geom_quat + 4 * g,
@@ -71,6 +118,28 @@ void Kinematics::SetConfiguration(const JointVector& q) {
   for (int s : moved_sites_)
     mj_local2Global(d, d->site_xpos + 3 * s, d->site_xmat + 9 * s, m->site_pos + 3 * s, m->site_quat + 4 * s,
                     m->site_bodyid[s], m->site_sameframe[s]);
+}
+
+void Kinematics::Translate() {
+  if (translated_.bodies.empty()) return;
+  mjData* d = data_.get();
+  std::array<Eigen::Vector3d, kDof> moved_by;  // each slide's displacement from the reference
+  for (int c = 0; c < kDof; ++c) moved_by[c] = hinge_[c] ? Eigen::Vector3d::Zero() : ((q_[c] - q_reference_[c]) * slide_axis_[c]).eval();
+  auto shift = [&](std::uint32_t columns) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (int c = 0; c < kDof; ++c)
+      if (columns >> c & 1u) v += moved_by[c];
+    return v;
+  };
+  auto place = [&](const std::vector<int>& ids, const std::vector<std::uint32_t>& columns,
+                   const std::vector<Eigen::Vector3d>& reference, mjtNum* x) {
+    for (size_t k = 0; k < ids.size(); ++k) Eigen::Map<Eigen::Vector3d>(x + 3 * ids[k]) = reference[k] + shift(columns[k]);
+  };
+  place(translated_.bodies, translated_.columns, translated_.reference_body, d->xpos);
+  place(translated_.bodies, translated_.columns, translated_.reference_inertial, d->xipos);
+  place(translated_.joints, translated_.joint_columns, translated_.reference_anchor, d->xanchor);
+  place(translated_.geoms, translated_.geom_columns, translated_.reference_geom, d->geom_xpos);
+  place(translated_.sites, translated_.site_columns, translated_.reference_site, d->site_xpos);
 }
 
 void Kinematics::UpdateBody(int b) {

@@ -10,7 +10,10 @@
 // does (body pos/quat in the parent, then each joint's rotation about its anchor or translation along its
 // axis, quaternion normalized), and writes xpos, xquat, xmat, xanchor, xaxis, geom_xpos, geom_xmat,
 // site_xpos and site_xmat of those bodies into the same mjData: what mj_kinematics would have written
-// there (tested to 1e-12). Not current for moved bodies: xipos and ximat (inertial frames; kept only where
+// there (tested to 1e-12). A moved body with only slide joints of the group above it (on TIAGo++ the
+// torso lift: the head, the other arm, the torso itself; half the moved bodies) keeps its orientation and
+// translates with them: its positions, and those of its joints' anchors, geoms and sites, are the start
+// configuration's plus the slides' displacement along their (fixed) axes, with no composition. Not current for moved bodies: xipos and ximat (inertial frames; kept only where
 // a geom or site is placed in one), and what mj_kinematics does not compute either (cdof, subtree_com,
 // cam/light poses): nothing reads them from a Kinematics. A model whose moved bodies carry a ball or free
 // joint, or a mocap body, falls back to mj_kinematics per configuration.
@@ -57,6 +60,8 @@ class Kinematics {
  private:
   void IndexMovedBodies();
   void UpdateBody(int body);  // xpos, xquat, xmat, its joints' xanchor, xaxis (and xipos, ximat if needed)
+  void RecordTranslationReference();  // at the start configuration, after mj_kinematics
+  void Translate();                   // the translated bodies at q_ (see the header comment)
   // Column c of the Jacobian of world point p on a body below planning joint c (m or unitless per unit).
   Eigen::Vector3d LinearColumn(int c, const Eigen::Vector3d& p) const;
   Eigen::Vector3d AngularColumn(int c) const;
@@ -71,6 +76,16 @@ class Kinematics {
   std::vector<int> moved_geoms_, moved_sites_;
   std::vector<std::uint32_t> columns_;      // per body: bit c set if planning joint c is an ancestor
   std::vector<bool> needs_inertial_;        // per body: a geom or site sits in its inertial frame
+  // Bodies moved by planning slides only, with their joints, geoms and sites: ids, the slides above each
+  // (columns_ bits) and their world positions at the start configuration.
+  struct Translated {
+    std::vector<int> bodies, joints, geoms, sites;
+    std::vector<std::uint32_t> columns, joint_columns, geom_columns, site_columns;
+    std::vector<Eigen::Vector3d> reference_body, reference_inertial, reference_anchor, reference_geom, reference_site;
+  };
+  Translated translated_;
+  JointVector q_reference_ = JointVector::Zero();  // the start configuration's planning joints
+  std::array<Eigen::Vector3d, kDof> slide_axis_;   // world axis of each planning joint there (used for slides)
 };
 
 }  // namespace switchopt

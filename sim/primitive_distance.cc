@@ -113,6 +113,71 @@ SegmentMinimum MinimizeConvex(const F& f, double stop_below) {
   return best;
 }
 
+// Whether (f, s) is a better segment minimum than best: lower, or as low and nearer the segment's start
+// (the leftmost of a flat minimum, where a golden-section search ends too).
+bool Better(double f, double s, const SegmentMinimum& best) {
+  return f < best.distance_m || (f == best.distance_m && s < best.s);
+}
+
+// The minimum of a box's signed distance along the local segment q(s) = a + s d, s in [0, 1], in closed
+// form. The distance is convex along the segment, and
+//  - where the segment stays outside it is the square root of g(s) = sum_i max(0, |q_i(s)| - h_i)^2, a
+//    piecewise quadratic whose pieces end where a coordinate crosses a face plane (|q_i| = h_i): the
+//    minimum is one piece's stationary point clamped into that piece;
+//  - where the segment enters it is max_i (|q_i(s)| - h_i), the upper envelope of six lines (it is below
+//    the distance everywhere and equal to it inside): the minimum is at an end or where two lines cross.
+// About 20 distance evaluations where the golden-section search needs ~47.
+SegmentMinimum BoxSegmentMinimum(const Eigen::Vector3d& a, const Eigen::Vector3d& d, const Eigen::Vector3d& h) {
+  auto f = [&](double s) { return BoxSignedDistance(a + s * d, h, nullptr); };
+  SegmentMinimum best{f(0.0), 0.0};
+  auto consider = [&](double s) {
+    s = std::clamp(s, 0.0, 1.0);
+    if (const double v = f(s); Better(v, s, best)) best = {v, s};
+  };
+  // The pieces of g: ends at 0, 1 and every face-plane crossing inside.
+  double ends[8];
+  int n = 0;
+  ends[n++] = 0.0;
+  for (int i = 0; i < 3; ++i)
+    if (d[i] != 0.0)
+      for (double plane : {-h[i], h[i]})
+        if (const double s = (plane - a[i]) / d[i]; s > 0.0 && s < 1.0) ends[n++] = s;
+  ends[n++] = 1.0;
+  for (int k = 2; k < n - 1; ++k)  // insertion sort of the (at most 6) crossings between the two ends
+    for (int j = k; j > 1 && ends[j] < ends[j - 1]; --j) std::swap(ends[j], ends[j - 1]);
+  bool enters = false;  // a piece inside all three slabs: the segment runs through the box there
+  for (int k = 0; k + 1 < n; ++k) {
+    const double s0 = ends[k], s1 = ends[k + 1], mid = 0.5 * (s0 + s1);
+    double A = 0.0, B = 0.0;  // g = A s^2 + B s + C on the piece
+    int outside = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double q = a[i] + mid * d[i];
+      if (std::abs(q) <= h[i]) continue;  // inside this slab on the whole piece: no term
+      ++outside;
+      const double sign = SignOf(q), c = sign * a[i] - h[i], e = sign * d[i];
+      A += e * e;
+      B += 2.0 * c * e;
+    }
+    enters |= outside == 0;
+    consider(A > 0.0 ? std::clamp(-B / (2.0 * A), s0, s1) : s0);
+  }
+  consider(1.0);
+  // Outside everywhere: that is the minimum (a piece's end on a face can read a rounding-level distance
+  // above zero, so whether the segment enters is told by the pieces, not by the sign of the distance).
+  if (!enters && best.distance_m > 0.0) return best;
+  // Inside somewhere: the crossings of the lines sign * (a_i + s d_i) - h_i, two at a time.
+  for (int i = 0; i < 6; ++i)
+    for (int j = i + 1; j < 6; ++j) {
+      const double si = i < 3 ? 1.0 : -1.0, sj = j < 3 ? 1.0 : -1.0;
+      const int ci = i % 3, cj = j % 3;
+      const double slope = si * d[ci] - sj * d[cj];
+      if (slope == 0.0) continue;
+      const double s = ((sj * a[cj] - h[cj]) - (si * a[ci] - h[ci])) / slope;
+      if (s > 0.0 && s < 1.0) consider(s);
+    }
+  return best;
+}
+
 }  // namespace
 
 double PointSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& p, Eigen::Vector3d* outward_normal) {
@@ -130,6 +195,7 @@ SegmentMinimum SegmentSignedDistance(const ConvexSolid& solid, const Eigen::Vect
   const Eigen::Vector3d la = solid.R.transpose() * (a - solid.center), lb = solid.R.transpose() * (b - solid.center);
   auto f = [&](double s) { return LocalSignedDistance(solid, la + s * (lb - la), nullptr); };
   if (!((b - a).squaredNorm() > 0.0)) return {f(0.0), 0.0};  // a point
+  if (solid.type == Type::kBox) return BoxSegmentMinimum(la, lb - la, solid.half);
   return MinimizeConvex(f, stop_below_m);
 }
 

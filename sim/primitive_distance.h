@@ -34,9 +34,11 @@ struct SegmentMinimum {
   double s = 0;           // where: the point a + s (b - a), s in [0, 1]
 };
 
-// The segment [a, b] against the solid. The signed distance to a convex solid is convex along a segment,
-// so a golden-section search over it finds the minimum (s to ~1e-9). Stops as soon as it has seen a
-// distance <= stop_below_m and returns that one: callers that only ask "closer than d?" pass d.
+// The segment [a, b] against the solid. The signed distance to a convex solid is convex along a segment.
+// For a box the minimum is found in closed form (primitive_distance.cc says how: the capsule-box pairs
+// are most of the planner's collision queries); for the other solids a golden-section search finds it
+// (s to ~1e-9), stopping as soon as it has seen a distance <= stop_below_m and returning that one: callers
+// that only ask "closer than d?" pass d. A flat minimum is reported at its point nearest a.
 SegmentMinimum SegmentSignedDistance(const ConvexSolid& solid, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                      double stop_below_m = -std::numeric_limits<double>::infinity());
 

@@ -9,8 +9,7 @@ PairDistance DistanceKind(const mjModel* m, int a, int b) {
   const int ta = m->geom_type[a], tb = m->geom_type[b];
   const bool round_vs = IsRound(ta) || IsRound(tb);
   const int other = IsRound(ta) ? tb : ta;
-  if (round_vs && other == mjGEOM_CYLINDER) return PairDistance::kExact;
-  if (round_vs && other == mjGEOM_BOX) return PairDistance::kMujocoExactIfPenetrating;
+  if (round_vs && (other == mjGEOM_CYLINDER || other == mjGEOM_BOX)) return PairDistance::kExact;
   return PairDistance::kMujoco;
 }
 

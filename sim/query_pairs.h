@@ -22,9 +22,10 @@ namespace switchopt {
 
 // How a pair's distance is computed (see sim/primitive_distance.h for why).
 enum class PairDistance {
-  kMujoco,                    // MuJoCo's narrowphase as is
-  kMujocoExactIfPenetrating,  // capsule/sphere vs box: MuJoCo is exact while separated, saturates inside
-  kExact,                     // capsule/sphere vs cylinder: MuJoCo goes through libccd, never used
+  kMujoco,  // MuJoCo's narrowphase as is (capsule and sphere pairs among themselves, planes, meshes)
+  kExact,   // capsule/sphere vs box or cylinder: sim/primitive_distance.h. MuJoCo saturates inside a box and
+            // goes through libccd for cylinders; separated from a box it is exact but ~5x as slow (measured
+            // ~0.5 us a pair against ~0.1 us, and these pairs are most of every query's narrowphase)
 };
 
 struct QueryPair {

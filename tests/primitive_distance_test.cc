@@ -352,6 +352,30 @@ TEST(PrimitiveDistanceTest, PrismExtentsMatchSampledMembership) {
   }
 }
 
+// The closed-form box minimum where a search would be least sure: an axis right through a 4 cm table top
+// (both ends outside: MuJoCo 2.2.2 reads a separation there) is deepest at the top's middle plane; an axis
+// parallel to the top has a flat minimum, reported at its start; one that passes an edge diagonally meets
+// it at the point a dense sampling finds.
+TEST(PrimitiveDistanceTest, BoxSegmentMinimumThroughAlongAndPastATop) {
+  ConvexSolid top = Box({0.4, 0.4, 0.02});
+  top.center = {0.7, 0.0, 0.73};
+  const SegmentMinimum through = SegmentSignedDistance(top, {0.8, 0.1, 0.78}, {0.8, 0.1, 0.68});
+  EXPECT_NEAR(through.distance_m, -0.02, 1e-12);
+  EXPECT_NEAR(through.s, 0.5, 1e-12);
+  const SegmentMinimum tilted = SegmentSignedDistance(top, {0.8, 0.1, 0.78}, {0.9, 0.1, 0.68});  // in at x = 0.83
+  EXPECT_NEAR(tilted.distance_m, -0.02, 1e-12);
+  const SegmentMinimum along = SegmentSignedDistance(top, {0.5, 0.0, 0.76}, {0.9, 0.0, 0.76});
+  EXPECT_NEAR(along.distance_m, 0.01, 1e-12);
+  EXPECT_EQ(along.s, 0.0);
+  const Eigen::Vector3d a(1.15, -0.1, 0.80), b(1.05, 0.1, 0.74);  // past the x = 1.1 edge of the top face
+  double reference = 1e9;
+  for (int k = 0; k <= 20000; ++k) reference = std::min(reference, PointSignedDistance(top, a + k / 20000.0 * (b - a)));
+  const SegmentMinimum past = SegmentSignedDistance(top, a, b);
+  EXPECT_LE(past.distance_m, reference + 1e-12);
+  EXPECT_NEAR(past.distance_m, reference, 1e-7);
+  EXPECT_NEAR(past.distance_m, PointSignedDistance(top, a + past.s * (b - a)), 1e-12);
+}
+
 // A 5 mm finger pushed into a table top: MuJoCo 2.2.2 reads -0.005 at every depth; the exact depth grows.
 TEST(PrimitiveDistanceTest, DeepCapsuleInBoxReportsItsDepth) {
   const ConvexSolid top = Box({0.4, 0.4, 0.02});

@@ -48,7 +48,7 @@ JointVector RandomConfiguration(const World& world, std::mt19937& rng) {
 }
 
 TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
-  int mujoco_kept = 0, corrected = 0, exact = 0;
+  int mujoco_kept = 0, corrected = 0, exact = 0, box_separated = 0, mujoco_missed = 0;
   for (int scene : AvailableScenes()) {
     const std::unique_ptr<World> world = World::Load(scene);
     const mjModel* m = world->model();
@@ -80,11 +80,19 @@ TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
       for (const auto& [key, mujoco_distance] : want) {
         const std::string pair = where + mj_id2name(m, mjOBJ_GEOM, key.first) + " vs " + mj_id2name(m, mjOBJ_GEOM, key.second);
         ASSERT_TRUE(kind.count(key)) << pair << " is not in the list";
-        if (kind[key] == PairDistance::kExact) continue;  // libccd's estimate: checked below
+        const bool box = m->geom_type[key.second] == mjGEOM_BOX || m->geom_type[key.first] == mjGEOM_BOX;
+        if (kind[key] == PairDistance::kExact && !box) continue;  // libccd's cylinder estimate: checked below
         ASSERT_TRUE(got_by_key.count(key)) << pair << " missing";
-        if (kind[key] == PairDistance::kMujocoExactIfPenetrating && mujoco_distance < 0.0) {
-          EXPECT_LE(got_by_key[key], mujoco_distance + 1e-9) << pair;  // saturated at -radius by MuJoCo
+        if (box && got_by_key[key] < 0.0) {
+          // Penetrating: MuJoCo saturates at -radius, and with the axis right through a thin box (a finger
+          // through the table top) it even reads a separation; the exact depth is never shallower.
+          EXPECT_LE(got_by_key[key], mujoco_distance + 1e-9) << pair;
           ++corrected;
+          if (mujoco_distance >= 0.0) ++mujoco_missed;
+        } else if (box) {
+          // Separated from a box MuJoCo's distance is exact: the closed form must agree.
+          EXPECT_NEAR(got_by_key[key], mujoco_distance, 1e-9) << pair;
+          ++box_separated;
         } else {
           // Equal up to rounding: robot capsule vs the marker's capsule differs by ~1e-17 m at some marker poses
           // (seen in scenes 65 and 84), the same distance summed in another order.
@@ -96,7 +104,8 @@ TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
         const PairKey key{p.geom_a, p.geom_b};
         EXPECT_LE(p.distance_m, world->query_distance_m());
         if (kind[key] == PairDistance::kExact) {
-          // MuJoCo's libccd estimates under-estimate distances: a pair truly within reach was found by it too.
+          // MuJoCo's libccd estimates under-estimate distances and its box distances are exact (or
+          // saturated): a pair truly within reach was found by it too.
           EXPECT_TRUE(want.count(key)) << where << mj_id2name(m, mjOBJ_GEOM, p.geom_a) << " vs "
                                        << mj_id2name(m, mjOBJ_GEOM, p.geom_b) << " at " << p.distance_m;
           ++exact;
@@ -109,9 +118,10 @@ TEST(QueryPairs, SameRobotPairsAsMujocoCollision) {
   // The samples must exercise every kind, or the comparison says little.
   EXPECT_GE(mujoco_kept, 500);
   EXPECT_GE(corrected, 20);
+  EXPECT_GE(box_separated, 500);
   EXPECT_GE(exact, 20);
-  std::printf("compared: %d MuJoCo distances, %d corrected penetrations, %d exact cylinder pairs\n", mujoco_kept,
-              corrected, exact);
+  std::printf("compared: %d MuJoCo distances, %d separated box pairs, %d corrected penetrations (%d MuJoCo read as "
+              "separated), %d exact pairs\n", mujoco_kept, box_separated, corrected, mujoco_missed, exact);
 }
 
 }  // namespace
