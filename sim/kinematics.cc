@@ -124,7 +124,8 @@ void Kinematics::Translate() {
   if (translated_.bodies.empty()) return;
   mjData* d = data_.get();
   std::array<Eigen::Vector3d, kDof> moved_by;  // each slide's displacement from the reference
-  for (int c = 0; c < kDof; ++c) moved_by[c] = hinge_[c] ? Eigen::Vector3d::Zero() : ((q_[c] - q_reference_[c]) * slide_axis_[c]).eval();
+  for (int c = 0; c < kDof; ++c)
+    moved_by[c] = hinge_[c] ? Eigen::Vector3d::Zero() : Eigen::Vector3d((q_[c] - q_reference_[c]) * slide_axis_[c]);
   auto shift = [&](std::uint32_t columns) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (int c = 0; c < kDof; ++c)
@@ -133,7 +134,8 @@ void Kinematics::Translate() {
   };
   auto place = [&](const std::vector<int>& ids, const std::vector<std::uint32_t>& columns,
                    const std::vector<Eigen::Vector3d>& reference, mjtNum* x) {
-    for (size_t k = 0; k < ids.size(); ++k) Eigen::Map<Eigen::Vector3d>(x + 3 * ids[k]) = reference[k] + shift(columns[k]);
+    for (size_t k = 0; k < ids.size(); ++k)
+      Eigen::Map<Eigen::Vector3d>(x + 3 * ids[k]) = reference[k] + shift(columns[k]);
   };
   place(translated_.bodies, translated_.columns, translated_.reference_body, d->xpos);
   place(translated_.bodies, translated_.columns, translated_.reference_inertial, d->xipos);

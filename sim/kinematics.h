@@ -13,8 +13,9 @@
 // there (tested to 1e-12). A moved body with only slide joints of the group above it (on TIAGo++ the
 // torso lift: the head, the other arm, the torso itself; half the moved bodies) keeps its orientation and
 // translates with them: its positions, and those of its joints' anchors, geoms and sites, are the start
-// configuration's plus the slides' displacement along their (fixed) axes, with no composition. Not current for moved bodies: xipos and ximat (inertial frames; kept only where
-// a geom or site is placed in one), and what mj_kinematics does not compute either (cdof, subtree_com,
+// configuration's plus the slides' displacement along their (fixed) axes, with no composition.
+// Not current for moved bodies: xipos and ximat (inertial frames; kept only where a geom or site is placed
+// in one), and what mj_kinematics does not compute either (cdof, subtree_com,
 // cam/light poses): nothing reads them from a Kinematics. A model whose moved bodies carry a ball or free
 // joint, or a mocap body, falls back to mj_kinematics per configuration.
 #pragma once
@@ -85,7 +86,7 @@ class Kinematics {
   };
   Translated translated_;
   JointVector q_reference_ = JointVector::Zero();  // the start configuration's planning joints
-  std::array<Eigen::Vector3d, kDof> slide_axis_;   // world axis of each planning joint there (used for slides)
+  std::array<Eigen::Vector3d, kDof> slide_axis_;   // each planning joint's world axis there (read for slides)
 };
 
 }  // namespace switchopt

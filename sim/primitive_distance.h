@@ -6,7 +6,9 @@
 // wrong for the pairs the planner cares about:
 //  - capsule-box: once the capsule's axis enters the box, mj_collision reports -radius whatever the depth
 //    (measured: an axis 2 mm or 40 mm deep both read -0.005 for a 5 mm finger), so the optimizer cannot see
-//    progress while it pulls a finger out of the table;
+//    progress while it pulls a finger out of the table; with the axis right through a thin box (a finger
+//    through the 4 cm table top) it can even read a separation (query_pairs_test counts these); separated,
+//    it is exact but ~5x the cost of the closed form here;
 //  - capsule/sphere-cylinder: routed through libccd (MPR), which under-estimates separated distances by up
 //    to ~2.5 mm at the planner's 2.5 cm query distance (shared facts, toolchain.md §3) - as large as the
 //    2 mm grasp clearance itself, and the grasp filter needs answers within a few millimetres of contact.

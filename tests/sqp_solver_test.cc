@@ -11,6 +11,7 @@
 #include "planner/trial/trial.h"
 #include "tests/test_scene.h"
 #include "tests/finite_difference.h"
+#include "tests/sqp_presets.h"
 
 namespace switchopt {
 namespace {
@@ -47,14 +48,6 @@ class SqpSolverTest : public ::testing::Test {
   GraspTarget target_;
   Trajectory seed_;
 };
-
-// The subproblem settings before the warm LM radius became the default: Ceres' own start afresh, 5 iterations.
-SqpOptions CeresOwnLmStart(SqpOptions o) {
-  o.subproblem_initial_radius = 1e4;
-  o.subproblem_warm_radius = false;
-  o.subproblem_iterations = 5;
-  return o;
-}
 
 // The solver as the trial uses it: solve with a recorder, then the trial's own path repair (RepairPath:
 // constrain the samples where the straight segments of the answer collide, solve on) until the path check

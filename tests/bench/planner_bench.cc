@@ -12,6 +12,7 @@
 #include "planner/trajopt/sqp_solver.h"
 #include "planner/strategy/switchopt_rules.h"
 #include "planner/trial/trial.h"
+#include "tests/sqp_presets.h"
 #include "sim/collision_query.h"
 #include "sim/kinematics.h"
 
@@ -240,13 +241,7 @@ void SqpSteps(benchmark::State& state, const SqpOptions& options) {
 void BM_SqpStep(benchmark::State& state) { SqpSteps(state, SqpOptions{}); }
 BENCHMARK(BM_SqpStep)->Unit(benchmark::kMillisecond);
 // The same with the old default: Ceres' own LM start (radius 1e4) afresh every solve, 5 LM iterations.
-void BM_SqpStepCeresLmStart(benchmark::State& state) {
-  SqpOptions o;
-  o.subproblem_initial_radius = 1e4;
-  o.subproblem_warm_radius = false;
-  o.subproblem_iterations = 5;
-  SqpSteps(state, o);
-}
+void BM_SqpStepCeresLmStart(benchmark::State& state) { SqpSteps(state, CeresOwnLmStart(SqpOptions{})); }
 BENCHMARK(BM_SqpStepCeresLmStart)->Unit(benchmark::kMillisecond);
 // The same with Ceres' projected line search capped at 10 trial points instead of 20 (not the default:
 // README, "The SQP step").
