@@ -353,9 +353,9 @@ TEST(PrimitiveDistanceTest, PrismExtentsMatchSampledMembership) {
 }
 
 // The closed-form box minimum where a search would be least sure: an axis right through a 4 cm table top
-// (both ends outside: MuJoCo 2.2.2 reads a separation there) is deepest at the top's middle plane; an axis
-// parallel to the top has a flat minimum, reported at its start; one that passes an edge diagonally meets
-// it at the point a dense sampling finds.
+// (both ends outside, where MuJoCo 2.2.2 can read a separation: query_pairs_test) is deepest at the top's
+// middle plane; an axis parallel to the top has a flat minimum, reported at its start; one that passes an
+// edge diagonally meets it at the point a dense sampling finds.
 TEST(PrimitiveDistanceTest, BoxSegmentMinimumThroughAlongAndPastATop) {
   ConvexSolid top = Box({0.4, 0.4, 0.02});
   top.center = {0.7, 0.0, 0.73};
