@@ -111,18 +111,21 @@ bool MujocoContact(const mjModel* m, const mjData* d, int a, int b, double margi
   return true;
 }
 
-// The exact contact of a capsule or sphere geom with a box or cylinder geom (sim/primitive_distance.h),
-// written into p with a as the robot geom.
-void ExactContact(const mjModel* m, const mjData* d, int a, int b, ContactPair* p) {
-  const bool a_round = !IsBoxOrCylinder(m->geom_type[a]);
-  const int capsule = a_round ? a : b, solid_geom = a_round ? b : a;
+// The box or cylinder geom of a kExact pair (the other is the capsule or sphere).
+int SolidGeom(const mjModel* m, int a, int b) { return IsBoxOrCylinder(m->geom_type[a]) ? a : b; }
+
+// The exact contact of a capsule or sphere geom with a box or cylinder geom whose solid is `solid`
+// (sim/primitive_distance.h), written into p with a as the robot geom.
+void ExactContact(const mjModel* m, const mjData* d, int a, int b, const ConvexSolid& solid, ContactPair* p) {
+  const bool a_round = SolidGeom(m, a, b) == b;
+  const int capsule = a_round ? a : b;
   const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * capsule);
   const Eigen::Map<const RowMajor3> Rc(d->geom_xmat + 9 * capsule);
   const double* size = m->geom_size + 3 * capsule;
   const double half_length = m->geom_type[capsule] == mjGEOM_CAPSULE ? size[1] : 0.0;
   const Eigen::Vector3d axis = Rc.col(2);
   const PrimitiveContact e =
-      CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], GeomSolid(m, d, solid_geom));
+      CapsuleSolidContact(c - half_length * axis, c + half_length * axis, size[0], solid);
   p->distance_m = e.distance_m;
   p->normal = a_round ? e.normal : Eigen::Vector3d(-e.normal);
   p->point_a = a_round ? e.point_capsule : e.point_solid;
@@ -132,10 +135,11 @@ void ExactContact(const mjModel* m, const mjData* d, int a, int b, ContactPair* 
 }  // namespace
 
 // The pair's distance as sim/query_pairs.h's PairDistance says.
-bool CollisionQuery::PairContact(const mjData* d, const QueryPair& q, double margin, ContactPair* p) const {
+bool CollisionQuery::PairContact(const mjData* d, const QueryPair& q, double margin, const ConvexSolid* solid,
+                                 ContactPair* p) const {
   const mjModel* m = world_.model();
   if (q.distance == PairDistance::kExact) {
-    ExactContact(m, d, q.geom_a, q.geom_b, p);
+    ExactContact(m, d, q.geom_a, q.geom_b, *solid, p);
     if (p->distance_m > margin) return false;
   } else if (!MujocoContact(m, d, q.geom_a, q.geom_b, margin, p)) {
     return false;
@@ -157,7 +161,8 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
   // the one a scan of every listed pair gives. ~10 pairs are found per query: an insertion sort.
   thread_local std::vector<int> order;  // list index of each pair in *out
   order.clear();
-  // Each box or cylinder geom's solid once per query (it used to be built once per pair it is in).
+  // Each box or cylinder geom's solid once per query, for the bounding tests and the exact contacts (it used
+  // to be built once per pair it is in).
   thread_local std::vector<ConvexSolid> solid;
   thread_local std::vector<unsigned long long> solid_stamp;  // == stamp: solid[g] is of this query
   thread_local unsigned long long stamp = 0;
@@ -176,7 +181,10 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
   ContactPair p;
   groups_.ForEachCandidate(d, margin, solid_of, [&](int i) {
     const QueryPair& q = pairs_[i];
-    if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin, solid_of) || !PairContact(d, q, margin, &p)) return;
+    if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin, solid_of)) return;
+    const ConvexSolid* solid =
+        q.distance == PairDistance::kExact ? &solid_of(SolidGeom(m, q.geom_a, q.geom_b)) : nullptr;
+    if (!PairContact(d, q, margin, solid, &p)) return;
     size_t k = out->size();
     out->push_back(p);
     order.push_back(i);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/body_pair_groups.h"
+#include "sim/convex_solid.h"
 #include "sim/kinematics.h"
 #include "sim/query_pairs.h"
 
@@ -70,8 +71,9 @@ class CollisionQuery {
 
  private:
   double SafetyMargin(int geom_a, int geom_b, bool self) const;
-  // The contact of one listed pair if it is within `margin` (m); false otherwise.
-  bool PairContact(const mjData* d, const QueryPair& q, double margin, ContactPair* p) const;
+  // The contact of one listed pair if it is within `margin` (m); false otherwise. `solid`: for a kExact pair
+  // the solid of its box or cylinder geom (Query's per-query cache), else null.
+  bool PairContact(const mjData* d, const QueryPair& q, double margin, const ConvexSolid* solid, ContactPair* p) const;
 
   const World& world_;
   CollisionMargins margins_;
