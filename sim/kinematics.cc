@@ -29,20 +29,12 @@ void Kinematics::RecordTranslationReference() {
   const mjData* d = data_.get();
   q_reference_ = q_;
   for (int c = 0; c < kDof; ++c) slide_axis_[c] = Eigen::Map<const Eigen::Vector3d>(d->xaxis + 3 * joint_[c]);
-  auto positions = [&](const std::vector<int>& ids, const mjtNum* x) {
-    std::vector<Eigen::Vector3d> out;
-    for (int i : ids) out.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-    return out;
-  };
-  translated_.reference_body = positions(translated_.bodies, d->xpos);
-  translated_.reference_inertial = positions(translated_.bodies, d->xipos);
-  translated_.reference_anchor = positions(translated_.joints, d->xanchor);
-  translated_.reference_geom = positions(translated_.geoms, d->geom_xpos);
-  translated_.reference_site = positions(translated_.sites, d->site_xpos);
+  for (TranslatedPoint& t : translated_) t.start = Eigen::Map<const Eigen::Vector3d>(t.x);
 }
 
 void Kinematics::IndexMovedBodies() {
   const mjModel* m = world_.model();
+  mjData* d = data_.get();
   columns_.assign(m->nbody, 0);
   std::vector<bool> moved(m->nbody, false), translated(m->nbody, false);
   std::uint32_t slide_columns = 0;
@@ -57,13 +49,12 @@ void Kinematics::IndexMovedBodies() {
     if (!moved[b]) continue;
     if ((columns_[b] & ~slide_columns) == 0) {  // only slides above: its pose translates (see the header)
       translated[b] = true;
-      translated_.bodies.push_back(b);
-      translated_.columns.push_back(columns_[b]);
+      translated_.push_back({d->xpos + 3 * b, columns_[b]});
+      translated_.push_back({d->xipos + 3 * b, columns_[b]});
       // A joint's anchor moves with the slides above it, not with its own or its body's later joints.
       std::uint32_t above = columns_[parent];
       for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
-        translated_.joints.push_back(j);
-        translated_.joint_columns.push_back(above);
+        translated_.push_back({d->xanchor + 3 * j, above});
         for (int c = 0; c < kDof; ++c)
           if (joint_[c] == j) above |= 1u << c;
       }
@@ -76,28 +67,22 @@ void Kinematics::IndexMovedBodies() {
   }
   // Inertial frames cost a quarter of an update and nothing reads them but geoms and sites placed in them.
   needs_inertial_.assign(m->nbody, false);
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    if (!moved[b]) continue;
-    if (translated[b]) {
-      translated_.geoms.push_back(g);
-      translated_.geom_columns.push_back(columns_[b]);
-      continue;
+  // Geoms and sites alike: on a translated body their position translates, on another they are placed.
+  auto index_attached = [&](int count, const int* body_of, const mjtByte* sameframe, mjtNum* xpos,
+                            std::vector<int>* placed) {
+    for (int i = 0; i < count; ++i) {
+      const int b = body_of[i];
+      if (!moved[b]) continue;
+      if (translated[b]) {
+        translated_.push_back({xpos + 3 * i, columns_[b]});
+        continue;
+      }
+      placed->push_back(i);
+      if (sameframe[i] == 2) needs_inertial_[b] = true;
     }
-    moved_geoms_.push_back(g);
-    if (m->geom_sameframe[g] == 2) needs_inertial_[b] = true;
-  }
-  for (int s = 0; s < m->nsite; ++s) {
-    const int b = m->site_bodyid[s];
-    if (!moved[b]) continue;
-    if (translated[b]) {
-      translated_.sites.push_back(s);
-      translated_.site_columns.push_back(columns_[b]);
-      continue;
-    }
-    moved_sites_.push_back(s);
-    if (m->site_sameframe[s] == 2) needs_inertial_[b] = true;
-  }
+  };
+  index_attached(m->ngeom, m->geom_bodyid, m->geom_sameframe, d->geom_xpos, &moved_geoms_);
+  index_attached(m->nsite, m->site_bodyid, m->site_sameframe, d->site_xpos, &moved_sites_);
 }
 
 void Kinematics::SetConfiguration(const JointVector& q) {
@@ -121,27 +106,16 @@ void Kinematics::SetConfiguration(const JointVector& q) {
 }
 
 void Kinematics::Translate() {
-  if (translated_.bodies.empty()) return;
-  mjData* d = data_.get();
-  std::array<Eigen::Vector3d, kDof> moved_by;  // each slide's displacement from the reference
+  if (translated_.empty()) return;
+  std::array<Eigen::Vector3d, kDof> moved_by;  // each slide's displacement from the start configuration
   for (int c = 0; c < kDof; ++c)
     moved_by[c] = hinge_[c] ? Eigen::Vector3d::Zero() : Eigen::Vector3d((q_[c] - q_reference_[c]) * slide_axis_[c]);
-  auto shift = [&](std::uint32_t columns) {
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (const TranslatedPoint& t : translated_) {
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
     for (int c = 0; c < kDof; ++c)
-      if (columns >> c & 1u) v += moved_by[c];
-    return v;
-  };
-  auto place = [&](const std::vector<int>& ids, const std::vector<std::uint32_t>& columns,
-                   const std::vector<Eigen::Vector3d>& reference, mjtNum* x) {
-    for (size_t k = 0; k < ids.size(); ++k)
-      Eigen::Map<Eigen::Vector3d>(x + 3 * ids[k]) = reference[k] + shift(columns[k]);
-  };
-  place(translated_.bodies, translated_.columns, translated_.reference_body, d->xpos);
-  place(translated_.bodies, translated_.columns, translated_.reference_inertial, d->xipos);
-  place(translated_.joints, translated_.joint_columns, translated_.reference_anchor, d->xanchor);
-  place(translated_.geoms, translated_.geom_columns, translated_.reference_geom, d->geom_xpos);
-  place(translated_.sites, translated_.site_columns, translated_.reference_site, d->site_xpos);
+      if (t.columns >> c & 1u) shift += moved_by[c];
+    Eigen::Map<Eigen::Vector3d>(t.x) = t.start + shift;
+  }
 }
 
 void Kinematics::UpdateBody(int b) {

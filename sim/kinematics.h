@@ -77,14 +77,15 @@ class Kinematics {
   std::vector<int> moved_geoms_, moved_sites_;
   std::vector<std::uint32_t> columns_;      // per body: bit c set if planning joint c is an ancestor
   std::vector<bool> needs_inertial_;        // per body: a geom or site sits in its inertial frame
-  // Bodies moved by planning slides only, with their joints, geoms and sites: ids, the slides above each
-  // (columns_ bits) and their world positions at the start configuration.
-  struct Translated {
-    std::vector<int> bodies, joints, geoms, sites;
-    std::vector<std::uint32_t> columns, joint_columns, geom_columns, site_columns;
-    std::vector<Eigen::Vector3d> reference_body, reference_inertial, reference_anchor, reference_geom, reference_site;
+  // A position that only planning slides move (see the header comment): a translated body's origin and
+  // inertial frame, its joints' anchors, its geoms' and sites' positions. Where it lives in data_, the
+  // slides it moves with (columns_ bits), its value at the start configuration.
+  struct TranslatedPoint {
+    mjtNum* x;
+    std::uint32_t columns;
+    Eigen::Vector3d start = Eigen::Vector3d::Zero();
   };
-  Translated translated_;
+  std::vector<TranslatedPoint> translated_;
   JointVector q_reference_ = JointVector::Zero();  // the start configuration's planning joints
   std::array<Eigen::Vector3d, kDof> slide_axis_;   // each planning joint's world axis there (read for slides)
 };
