@@ -1,6 +1,7 @@
 #include "sim/chain_kinematics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace switchopt {
@@ -29,6 +30,7 @@ ChainKinematics::ChainKinematics(const World& world) {
       joint.hinge = m->jnt_type[j] == mjJNT_HINGE;
       joint.axis = Eigen::Vector3d(m->jnt_axis + 3 * j).normalized();
       joint.anchor = Eigen::Vector3d(m->jnt_pos + 3 * j);
+      joint.anchor_at_origin = joint.anchor.isZero(0.0);
       joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
       const char* name = mj_id2name(m, mjOBJ_JOINT, j);
       for (int i = 0; i < kDof && name; ++i)
@@ -40,26 +42,51 @@ ChainKinematics::ChainKinematics(const World& world) {
   }
   site_pos_ = Eigen::Vector3d(m->site_pos + 3 * site);
   site_quat_ = Quat(m->site_quat + 4 * site);
+  FoldRigidLinks();
   SetConfiguration(world.start_configuration());
+}
+
+void ChainKinematics::FoldRigidLinks() {
+  // A rigid link's fixed transform is composed into the next link's (or, after the last joint, into the
+  // site's) once here instead of at every configuration.
+  std::vector<Link> folded;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
+  for (const Link& link : links_) {
+    const Eigen::Vector3d pos = p + r * link.pos;
+    const Eigen::Quaterniond quat = (r * link.quat).normalized();
+    if (link.joint < 0) {
+      p = pos;
+      r = quat;
+      continue;
+    }
+    folded.push_back({pos, quat, link.joint});
+    p = Eigen::Vector3d::Zero();
+    r = Eigen::Quaterniond::Identity();
+  }
+  site_pos_ = p + r * site_pos_;
+  site_quat_ = (r * site_quat_).normalized();
+  links_ = std::move(folded);
 }
 
 void ChainKinematics::SetConfiguration(const JointVector& q) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-  for (const Link& link : links_) {
+  for (const Link& link : links_) {  // every link has a joint (FoldRigidLinks)
     p += r * link.pos;
     r = r * link.quat;
-    if (link.joint < 0) continue;
     Joint& j = joints_[link.joint];
     const double value = (j.planning >= 0 ? q[j.planning] : j.qpos0) - j.qpos0;
     j.axis_world = r * j.axis;
-    j.anchor_world = p + r * j.anchor;
+    // URDF joints sit at their child's origin (anchor 0): the rotations below then leave p where it is.
+    j.anchor_world = j.anchor_at_origin ? p : Eigen::Vector3d(p + r * j.anchor);
     if (j.hinge) {  // the body turns about the axis through its anchor
-      r = r * Eigen::Quaterniond(Eigen::AngleAxisd(value, j.axis));
-      p = j.anchor_world - r * j.anchor;
+      const double half = 0.5 * value, s = std::sin(half);
+      r = r * Eigen::Quaterniond(std::cos(half), s * j.axis.x(), s * j.axis.y(), s * j.axis.z());
+      if (!j.anchor_at_origin) p = j.anchor_world - r * j.anchor;
     } else {
       p += value * j.axis_world;
-      j.anchor_world = p + r * j.anchor;
+      j.anchor_world = j.anchor_at_origin ? p : Eigen::Vector3d(p + r * j.anchor);
     }
   }
   frame_.position = p + r * site_pos_;

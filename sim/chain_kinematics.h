@@ -37,10 +37,15 @@ class ChainKinematics {
   struct Joint {
     bool hinge = true;             // else slide
     Eigen::Vector3d axis, anchor;  // in the body's frame (anchor: jnt_pos, m)
+    bool anchor_at_origin = false; // anchor == 0 exactly (URDF: the joint frame is the child's frame)
     int planning = -1;             // planning-group index, or -1: held at qpos0
     double qpos0 = 0;              // MuJoCo's reference value
     Eigen::Vector3d axis_world = Eigen::Vector3d::Zero(), anchor_world = Eigen::Vector3d::Zero();  // at q
   };
+  // Composes each rigid link's transform into the next jointed link's (or the site's): links_ then holds
+  // jointed links only.
+  void FoldRigidLinks();
+
   std::vector<Link> links_;
   std::vector<Joint> joints_;
   Eigen::Vector3d site_pos_;      // the frame in the last link's frame

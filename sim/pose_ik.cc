@@ -40,6 +40,50 @@ ArmJacobian WeightedJacobian(const FrameJacobian& full, double w) {
   return J;
 }
 
+// Solves A y = b for a symmetric positive definite A by Cholesky, written out for a fixed size: at 6 x 6
+// Eigen's LLT spends most of its time in size-generic code (a third of an IK iteration, profiled). False,
+// y untouched, when a pivot is not positive.
+template <int N>
+bool CholeskySolve(Eigen::Matrix<double, N, N> A, const Eigen::Matrix<double, N, 1>& b, Eigen::Matrix<double, N, 1>* y) {
+  double inv_diagonal[N];  // 1 / L(j, j): one division per column, the rest multiplications
+  for (int j = 0; j < N; ++j) {  // A's lower triangle becomes L (A = L L^T)
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 0)) return false;
+    inv_diagonal[j] = 1.0 / std::sqrt(d);
+    for (int i = j + 1; i < N; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
+      A(i, j) = v * inv_diagonal[j];
+    }
+  }
+  Eigen::Matrix<double, N, 1> z = b;
+  for (int i = 0; i < N; ++i) {  // L z = b
+    for (int k = 0; k < i; ++k) z[i] -= A(i, k) * z[k];
+    z[i] *= inv_diagonal[i];
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T y = z
+    for (int k = i + 1; k < N; ++k) z[i] -= A(k, i) * z[k];
+    z[i] *= inv_diagonal[i];
+  }
+  *y = z;
+  return true;
+}
+
+// (J J^T + lambda^2 I) y = e: written-out Cholesky at the pose IK's fixed 6 rows, Eigen's LLT for Step's
+// dynamic rows; LDLT's pivoting only should rounding make Cholesky fail.
+template <int Rows>
+Eigen::Matrix<double, Rows, 1> SolveDamped(const Eigen::Matrix<double, Rows, Rows>& A, const Eigen::Matrix<double, Rows, 1>& e) {
+  Eigen::Matrix<double, Rows, 1> y;
+  if constexpr (Rows != Eigen::Dynamic) {
+    if (CholeskySolve<Rows>(A, e, &y)) return y;
+  } else {
+    const Eigen::LLT<Eigen::Matrix<double, Rows, Rows>> llt(A);
+    if (llt.info() == Eigen::Success) return llt.solve(e);
+  }
+  return A.ldlt().solve(e);
+}
+
 // The damped-least-squares step dq = J^T (J J^T + lambda^2 I)^-1 e of torso + arm at q, no joint moving
 // more than max_step. Joints pinned at a limit that the step pushes further out are dropped and the step
 // re-solved without them: otherwise a pinned joint (typically the torso at its top) keeps taking its share
@@ -51,8 +95,11 @@ ArmStep DampedStep(Eigen::Matrix<double, Rows, kArmDof> J, const Eigen::Matrix<d
   using Square = Eigen::Matrix<double, Rows, Rows>;
   ArmStep dq;
   for (int pass = 0; pass < 2; ++pass) {
-    const Square A = J * J.transpose() + lambda * lambda * Square::Identity(J.rows(), J.rows());
-    dq = J.transpose() * A.ldlt().solve(e);
+    // lazyProduct: the 6 x 8 x 6 product coefficient-wise (Eigen's default picks its blocked GEMM at this
+    // size). A is symmetric positive definite (lambda > 0).
+    Square A = J.lazyProduct(J.transpose());
+    A.diagonal().array() += lambda * lambda;
+    dq = J.transpose() * SolveDamped<Rows>(A, e);
     bool dropped = false;
     for (int i = 0; i < kArmDof; ++i)
       if ((q[i] <= lower[i] && dq[i] < 0) || (q[i] >= upper[i] && dq[i] > 0)) {
