@@ -29,8 +29,10 @@ ChainKinematics::ChainKinematics(const World& world) {
       Joint joint;
       joint.hinge = m->jnt_type[j] == mjJNT_HINGE;
       joint.axis = Eigen::Vector3d(m->jnt_axis + 3 * j).normalized();
-      joint.anchor = Eigen::Vector3d(m->jnt_pos + 3 * j);
-      joint.anchor_at_origin = joint.anchor.isZero(0.0);
+      // URDF puts a joint at its child link's origin (BuildFrameChainMjcf keeps it there), so a joint turns
+      // or slides its body about the body's own origin: what SetConfiguration composes.
+      if (!Eigen::Vector3d(m->jnt_pos + 3 * j).isZero(0.0))
+        throw std::runtime_error("grasp chain: joint off its body's origin");
       joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
       const char* name = mj_id2name(m, mjOBJ_JOINT, j);
       for (int i = 0; i < kDof && name; ++i)
@@ -78,16 +80,13 @@ void ChainKinematics::SetConfiguration(const JointVector& q) {
     Joint& j = joints_[link.joint];
     const double value = (j.planning >= 0 ? q[j.planning] : j.qpos0) - j.qpos0;
     j.axis_world = r * j.axis;
-    // URDF joints sit at their child's origin (anchor 0): the rotations below then leave p where it is.
-    j.anchor_world = j.anchor_at_origin ? p : Eigen::Vector3d(p + r * j.anchor);
-    if (j.hinge) {  // the body turns about the axis through its anchor
+    if (j.hinge) {  // the body turns about the axis through its origin
       const double half = 0.5 * value, s = std::sin(half);
       r = r * Eigen::Quaterniond(std::cos(half), s * j.axis.x(), s * j.axis.y(), s * j.axis.z());
-      if (!j.anchor_at_origin) p = j.anchor_world - r * j.anchor;
     } else {
       p += value * j.axis_world;
-      j.anchor_world = j.anchor_at_origin ? p : Eigen::Vector3d(p + r * j.anchor);
     }
+    j.anchor_world = p;
   }
   frame_.position = p + r * site_pos_;
   frame_.rotation = (r * site_quat_).normalized();

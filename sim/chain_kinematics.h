@@ -36,8 +36,7 @@ class ChainKinematics {
   };
   struct Joint {
     bool hinge = true;             // else slide
-    Eigen::Vector3d axis, anchor;  // in the body's frame (anchor: jnt_pos, m)
-    bool anchor_at_origin = false; // anchor == 0 exactly (URDF: the joint frame is the child's frame)
+    Eigen::Vector3d axis;          // in the body's frame; the joint sits at the body's origin (URDF)
     int planning = -1;             // planning-group index, or -1: held at qpos0
     double qpos0 = 0;              // MuJoCo's reference value
     Eigen::Vector3d axis_world = Eigen::Vector3d::Zero(), anchor_world = Eigen::Vector3d::Zero();  // at q
