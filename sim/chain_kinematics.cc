@@ -19,65 +19,50 @@ ChainKinematics::ChainKinematics(const World& world) {
   for (int b = m->site_bodyid[site]; b > 0; b = m->body_parentid[b]) bodies.push_back(b);
   std::reverse(bodies.begin(), bodies.end());
   const auto& names = world.group().joint_names;
-  for (int b : bodies) {
-    Link link{Eigen::Vector3d(m->body_pos + 3 * b), Quat(m->body_quat + 4 * b), -1};
-    if (m->body_jntnum[b] > 1) throw std::runtime_error("grasp chain: body with more than one joint");
-    if (m->body_jntnum[b] == 1) {
-      const int j = m->body_jntadr[b];
-      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
-        throw std::runtime_error("grasp chain: joint neither hinge nor slide");
-      Joint joint;
-      joint.hinge = m->jnt_type[j] == mjJNT_HINGE;
-      joint.axis = Eigen::Vector3d(m->jnt_axis + 3 * j).normalized();
-      // URDF puts a joint at its child link's origin (BuildFrameChainMjcf keeps it there), so a joint turns
-      // or slides its body about the body's own origin: what SetConfiguration composes.
-      if (!Eigen::Vector3d(m->jnt_pos + 3 * j).isZero(0.0))
-        throw std::runtime_error("grasp chain: joint off its body's origin");
-      joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
-      const char* name = mj_id2name(m, mjOBJ_JOINT, j);
-      for (int i = 0; i < kDof && name; ++i)
-        if (names[i] == name) joint.planning = i;
-      link.joint = static_cast<int>(joints_.size());
-      joints_.push_back(joint);
-    }
-    links_.push_back(link);
-  }
-  site_pos_ = Eigen::Vector3d(m->site_pos + 3 * site);
-  site_quat_ = Quat(m->site_quat + 4 * site);
-  FoldRigidLinks();
-  SetConfiguration(world.start_configuration());
-}
-
-void ChainKinematics::FoldRigidLinks() {
-  // A rigid link's fixed transform is composed into the next link's (or, after the last joint, into the
-  // site's) once here instead of at every configuration.
-  std::vector<Link> folded;
+  // A rigid body's fixed transform is composed into the next jointed body's (or, after the last joint, the
+  // site's) here once instead of at every configuration: (p, r) is the rigid stretch since the last joint.
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-  for (const Link& link : links_) {
-    const Eigen::Vector3d pos = p + r * link.pos;
-    const Eigen::Quaterniond quat = (r * link.quat).normalized();
-    if (link.joint < 0) {
+  for (int b : bodies) {
+    const Eigen::Vector3d pos = p + r * Eigen::Vector3d(m->body_pos + 3 * b);
+    const Eigen::Quaterniond quat = (r * Quat(m->body_quat + 4 * b)).normalized();
+    if (m->body_jntnum[b] > 1) throw std::runtime_error("grasp chain: body with more than one joint");
+    if (m->body_jntnum[b] == 0) {
       p = pos;
       r = quat;
       continue;
     }
-    folded.push_back({pos, quat, link.joint});
+    const int j = m->body_jntadr[b];
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+      throw std::runtime_error("grasp chain: joint neither hinge nor slide");
+    Joint joint;
+    joint.pos = pos;
+    joint.quat = quat;
+    joint.hinge = m->jnt_type[j] == mjJNT_HINGE;
+    joint.axis = Eigen::Vector3d(m->jnt_axis + 3 * j).normalized();
+    // URDF puts a joint at its child link's origin (BuildFrameChainMjcf keeps it there), so a joint turns
+    // or slides its body about the body's own origin: what SetConfiguration composes.
+    if (!Eigen::Vector3d(m->jnt_pos + 3 * j).isZero(0.0))
+      throw std::runtime_error("grasp chain: joint off its body's origin");
+    joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    for (int i = 0; i < kDof && name; ++i)
+      if (names[i] == name) joint.planning = i;
+    joints_.push_back(joint);
     p = Eigen::Vector3d::Zero();
     r = Eigen::Quaterniond::Identity();
   }
-  site_pos_ = p + r * site_pos_;
-  site_quat_ = (r * site_quat_).normalized();
-  links_ = std::move(folded);
+  site_pos_ = p + r * Eigen::Vector3d(m->site_pos + 3 * site);
+  site_quat_ = (r * Quat(m->site_quat + 4 * site)).normalized();
+  SetConfiguration(world.start_configuration());
 }
 
 void ChainKinematics::SetConfiguration(const JointVector& q) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-  for (const Link& link : links_) {  // every link has a joint (FoldRigidLinks)
-    p += r * link.pos;
-    r = r * link.quat;
-    Joint& j = joints_[link.joint];
+  for (Joint& j : joints_) {
+    p += r * j.pos;
+    r = r * j.quat;
     const double value = (j.planning >= 0 ? q[j.planning] : j.qpos0) - j.qpos0;
     j.axis_world = r * j.axis;
     if (j.hinge) {  // the body turns about the axis through its origin

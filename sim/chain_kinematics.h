@@ -29,25 +29,18 @@ class ChainKinematics {
   FrameJacobian Jacobian() const;  // columns of joints off the chain are zero
 
  private:
-  struct Link {  // one body of the chain, root first
-    Eigen::Vector3d pos;       // origin in the parent body's frame (m)
-    Eigen::Quaterniond quat;   // orientation in the parent body's frame
-    int joint = -1;            // index into joints_, or -1 for a rigid link
-  };
+  // One jointed body of the chain, root first; the rigid bodies between two are composed into the later one.
   struct Joint {
+    Eigen::Vector3d pos;           // the body's origin in the previous jointed body's frame (the root's first; m)
+    Eigen::Quaterniond quat;       // its orientation in that frame
     bool hinge = true;             // else slide
     Eigen::Vector3d axis;          // in the body's frame; the joint sits at the body's origin (URDF)
     int planning = -1;             // planning-group index, or -1: held at qpos0
     double qpos0 = 0;              // MuJoCo's reference value
     Eigen::Vector3d axis_world = Eigen::Vector3d::Zero(), anchor_world = Eigen::Vector3d::Zero();  // at q
   };
-  // Composes each rigid link's transform into the next jointed link's (or the site's): links_ then holds
-  // jointed links only.
-  void FoldRigidLinks();
-
-  std::vector<Link> links_;
   std::vector<Joint> joints_;
-  Eigen::Vector3d site_pos_;      // the frame in the last link's frame
+  Eigen::Vector3d site_pos_;      // the frame in the last jointed body's frame
   Eigen::Quaterniond site_quat_;
   Pose frame_;                    // at the last configuration
 };
