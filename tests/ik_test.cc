@@ -171,8 +171,11 @@ TEST_F(IkTest, CacheResultsDoNotDependOnOrderOrThreads) {
   WorkerPool pool(2);
   parallel.Prefetch(all, pool, 2);
   EXPECT_EQ(parallel.computed(), parallel.size());
+  EXPECT_GT(parallel.ms(), 0.0);
+  const double prefetched_ms = parallel.ms();
   for (int i = forward.size() - 1; i >= 0; --i) backward.Get(i);
   EXPECT_EQ(forward.computed(), 0);
+  EXPECT_EQ(forward.ms(), 0.0);
   for (int i : all) {
     const IkSolution &a = forward.Get(i), &b = backward.Get(i), &c = parallel.Get(i);
     EXPECT_EQ(a.reachable, b.reachable);
@@ -182,6 +185,8 @@ TEST_F(IkTest, CacheResultsDoNotDependOnOrderOrThreads) {
     EXPECT_EQ(a.q_standoff, c.q_standoff);
   }
   EXPECT_EQ(forward.computed(), forward.size());
+  EXPECT_GT(forward.ms(), 0.0);
+  EXPECT_EQ(parallel.ms(), prefetched_ms) << "cached results cost no IK time";
   EXPECT_THROW(forward.Get(forward.size()), std::out_of_range);
   (void)other_seed;
 }

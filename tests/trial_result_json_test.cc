@@ -25,7 +25,8 @@ json BaselineResult() {
 }
 
 // The keys written for people and tools but not read back (TrialResult keeps its defaults for them).
-const char* const kWriteOnly[] = {"ik_computed", "decision_points", "candidate_evaluations", "candidate_eval_ms"};
+const char* const kWriteOnly[] = {"ik_computed", "ik_ms", "decision_points", "candidate_evaluations",
+                                  "candidate_eval_ms"};
 
 std::string ReadError(const json& j) {
   try {
@@ -47,7 +48,7 @@ TEST(TrialResultJson, BaselineResultReadsAndWritesBackUnchanged) {
     written.erase(key);
   }
   // The per-arm keys this older result lacks are written with their defaults ("" status: unknown).
-  const std::vector<std::string> added_arm_keys = {"status", "rank", "ik_computed", "decision_points",
+  const std::vector<std::string> added_arm_keys = {"status", "rank", "ik_computed", "ik_ms", "decision_points",
                                                    "candidate_evaluations", "candidate_eval_ms", "solve"};
   ASSERT_EQ(written["arms"].size(), baseline["arms"].size());
   for (json& arm : written["arms"]) {

@@ -1,9 +1,17 @@
 #include "planner/grasp/ik_cache.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 namespace switchopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+}  // namespace
 
 IkCache::IkCache(const World& world, const GraspSet& grasps, const CollisionMargins& margins, IkOptions options,
                  uint64_t trial_seed)
@@ -22,8 +30,10 @@ IkSolution IkCache::Compute(GraspIk& solver, int i) const {
 const IkSolution& IkCache::Get(int i) {
   if (i < 0 || i >= size()) throw std::out_of_range("IkCache: candidate " + std::to_string(i) + " out of range");
   if (!results_[i]) {
+    const Clock::time_point t0 = Clock::now();
     results_[i] = Compute(*solvers_[0], i);
     ++computed_;
+    ms_ += MsSince(t0);
   }
   return *results_[i];
 }
@@ -35,6 +45,7 @@ void IkCache::Prefetch(const std::vector<int>& indices, WorkerPool& pool, int sl
     if (!results_[i] && std::find(todo.begin(), todo.end(), i) == todo.end()) todo.push_back(i);
   }
   if (todo.empty()) return;
+  const Clock::time_point t0 = Clock::now();
   slots = std::clamp(slots, 1, static_cast<int>(todo.size()));
   while (static_cast<int>(solvers_.size()) < slots)
     solvers_.push_back(std::make_unique<GraspIk>(world_, margins_, grasps_.object, options_));
@@ -42,6 +53,7 @@ void IkCache::Prefetch(const std::vector<int>& indices, WorkerPool& pool, int sl
   pool.ParallelFor(static_cast<int>(todo.size()), slots,
                    [&](int slot, int k) { results_[todo[k]] = Compute(*solvers_[slot], todo[k]); });
   computed_ += static_cast<int>(todo.size());
+  ms_ += MsSince(t0);
 }
 
 }  // namespace switchopt

@@ -33,6 +33,8 @@ class IkCache {
   // True when the IK of grasps.grasps[i] was computed and failed (no IK is computed here).
   bool KnownUnreachable(int i) const { return results_.at(i) && !results_.at(i)->reachable; }
   int computed() const { return computed_; }
+  // Wall-clock ms spent computing IK so far: Get's misses and whole Prefetch calls (with their threads).
+  double ms() const { return ms_; }
   int size() const { return static_cast<int>(results_.size()); }
 
  private:
@@ -46,6 +48,7 @@ class IkCache {
   std::vector<std::unique_ptr<GraspIk>> solvers_;  // [0]: Get's and Prefetch's caller's; one per slot
   std::vector<std::optional<IkSolution>> results_;
   int computed_ = 0;
+  double ms_ = 0;
 };
 
 }  // namespace switchopt

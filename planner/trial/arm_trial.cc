@@ -25,6 +25,7 @@ ArmSummary Summary(Arm arm, int rank, const ArmOutcome& o) {
   s.iterations = r.iterations;
   s.termination = r.termination;
   s.ik_computed = r.reachable_checked;
+  s.ik_ms = r.ik_ms;
   s.decision_points = r.decision_points;
   s.candidate_evaluations = r.candidate_evaluations;
   s.candidate_eval_ms = r.candidate_eval_ms;

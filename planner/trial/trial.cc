@@ -170,6 +170,7 @@ TrialResult RunTrialOnGrasps(const World& world, const TrialOptions& options, co
   if (rounds > 0) r.termination += "+repair" + std::to_string(rounds);
   r.time_to_finish_ms = recorder.ElapsedMs();
   r.reachable_checked = ik.computed();
+  r.ik_ms = ik.ms();
   r.decision_points = ctx.decision_points;
   r.candidate_evaluations = ctx.candidate_evaluations;
   r.candidate_eval_ms = ctx.candidate_eval_ms;

@@ -69,6 +69,7 @@ struct ArmSummary {
   int iterations = 0;
   std::string termination;
   int ik_computed = 0;              // candidates whose IK this arm computed
+  double ik_ms = 0;                 // wall-clock ms this arm spent computing them (IkCache::ms)
   int decision_points = 0, candidate_evaluations = 0;  // SwitchOpt's candidate scoring (0 for baselines)
   double candidate_eval_ms = 0;
   SolveRecord solve;                // this arm's SQP summary
@@ -107,6 +108,7 @@ struct TrialResult {
   long seed = 0;
   int grasps = 0;                    // candidates in the set (K)
   int reachable_checked = 0;         // candidates whose IK the trial computed
+  double ik_ms = 0;                  // wall-clock ms it spent computing them (inside time_to_finish_ms)
   uint64_t grasp_seed = 0;           // with (scene, object, grasps) it regenerates the grasp set
   int initial_target = -1, final_target = -1;
   double final_opening_m = 0;        // finger gap of the final target's grasp (execution opens to it)

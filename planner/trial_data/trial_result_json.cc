@@ -133,6 +133,7 @@ struct JsonFields<ArmSummary> {
     visit("status", a.status, kOptional);
     visit("rank", a.rank, kOptional);
     visit("ik_computed", a.ik_computed, kOptional);
+    visit("ik_ms", a.ik_ms, kOptional);
     visit("decision_points", a.decision_points, kOptional);
     visit("candidate_evaluations", a.candidate_evaluations, kOptional);
     visit("candidate_eval_ms", a.candidate_eval_ms, kOptional);
@@ -201,6 +202,7 @@ struct JsonFields<TrialResult> {
     visit("seed", r.seed);
     visit("grasps", r.grasps);
     visit("ik_computed", r.reachable_checked, kWriteOnly);
+    visit("ik_ms", r.ik_ms, kWriteOnly);
     visit("grasp_seed", r.grasp_seed, kOptional);
     visit("initial_target", r.initial_target);
     visit("final_opening_m", r.final_opening_m, kOptional);
