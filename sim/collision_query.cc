@@ -27,7 +27,7 @@ CollisionMargins CollisionMargins::FinalApproach() const {
 }
 
 CollisionQuery::CollisionQuery(const World& world, const CollisionMargins& margins, const std::string& target_object)
-    : world_(world), margins_(margins), pairs_(QueryPairs(world)), groups_(world.model(), pairs_) {
+    : world_(world), margins_(margins), index_(world.query_pair_index()) {
   if (!target_object.empty()) target_body_ = world.ObjectBody(target_object);
   const mjModel* m = world.model();
   is_gripper_geom_.assign(m->ngeom, false);
@@ -179,8 +179,8 @@ void CollisionQuery::Query(const Kinematics& kin, bool with_gradients, std::vect
     return solid[g];
   };
   ContactPair p;
-  groups_.ForEachCandidate(d, margin, solid_of, [&](int i) {
-    const QueryPair& q = pairs_[i];
+  index_.groups.ForEachCandidate(d, margin, solid_of, [&](int i) {
+    const QueryPair& q = index_.pairs[i];
     if (!MayBeWithin(m, d, q.geom_a, q.geom_b, margin, solid_of)) return;
     const ConvexSolid* solid =
         q.distance == PairDistance::kExact ? &solid_of(SolidGeom(m, q.geom_a, q.geom_b)) : nullptr;

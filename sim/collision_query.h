@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/body_pair_groups.h"
 #include "sim/convex_solid.h"
 #include "sim/kinematics.h"
-#include "sim/query_pairs.h"
+#include "sim/query_pair_index.h"
 
 namespace switchopt {
 
@@ -79,8 +78,7 @@ class CollisionQuery {
   CollisionMargins margins_;
   int target_body_ = -1;
   std::vector<bool> is_gripper_geom_;
-  std::vector<QueryPair> pairs_;
-  BodyPairGroups groups_;  // of pairs_
+  const QueryPairIndex& index_;  // the World's (shared)
 };
 
 }  // namespace switchopt

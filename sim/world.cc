@@ -12,6 +12,7 @@
 #include "sim/mjcf_builder.h"
 #include "sim/scene_checks.h"
 #include "sim/mujoco_errors.h"
+#include "sim/query_pair_index.h"
 
 namespace switchopt {
 namespace {
@@ -150,6 +151,11 @@ std::unique_ptr<World> World::Load(int scene_id, Arm arm) {
 World::~World() {
   if (model_) mj_deleteModel(model_);
   if (chain_model_) mj_deleteModel(chain_model_);
+}
+
+const QueryPairIndex& World::query_pair_index() const {
+  std::call_once(query_pair_index_once_, [this] { query_pair_index_ = std::make_unique<const QueryPairIndex>(*this); });
+  return *query_pair_index_;
 }
 
 MjDataPtr World::NewData() const {

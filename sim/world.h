@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ std::string GeomName(const mjModel* m, int geom);
 std::vector<int> AvailableScenes();
 // Path of a shipped scene; throws std::invalid_argument listing the known ids for an unknown one.
 std::string ScenePath(int scene_id);
+
+struct QueryPairIndex;  // sim/query_pair_index.h
 
 class World {
  public:
@@ -91,6 +94,10 @@ class World {
   // Kinematics-only model of the chain from the robot's root to grasp_frame() (BuildFrameChainMjcf), for
   // sim/chain_kinematics.h. Same joint names and world frame as model().
   const mjModel* grasp_chain_model() const { return chain_model_; }
+  // The collision query's pairs and their grouping (sim/query_pair_index.h): built on the first call (from
+  // any thread; the others wait for it) and shared by every CollisionQuery of this World, which otherwise
+  // rebuilt them for each query object (~0.2 ms each, several per trial).
+  const QueryPairIndex& query_pair_index() const;
 
  private:
   void Build();  // the constructor's work: compile both models, index and classify
@@ -112,6 +119,8 @@ class World {
   std::vector<double> start_qpos_;
   double table_height_m_ = 0.0;
   double query_distance_m_ = 0.0;
+  mutable std::once_flag query_pair_index_once_;
+  mutable std::unique_ptr<const QueryPairIndex> query_pair_index_;
   int physics_nstack_ = 0;
   int physics_njmax_ = 0;
 };
