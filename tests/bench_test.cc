@@ -18,6 +18,7 @@
 #include "tools/cli/bench_report.h"
 #include "tools/cli/bench_trials.h"
 #include "tools/cli/results_file.h"
+#include "tools/cli/time_split.h"
 
 #ifndef SWITCHOPT_BINARY
 #error "SWITCHOPT_BINARY must be defined (path of the switchopt executable)"
@@ -379,6 +380,46 @@ TEST(BenchReportTest, PerArmTablesLeaveOutArmsThatWereNotNeeded) {
   EXPECT_EQ(left.trials, 2);  // seed 0's left arm was not needed
   EXPECT_NEAR(left.success_rate_all, 1.0, 1e-12);
   EXPECT_NEAR(left.best_merit.mean, 0.0055, 1e-12);
+}
+
+// The time split averages the planned arms only, and its rest is the time to finish less the timed parts.
+TEST(BenchReportTest, TimeSplitAveragesPlannedArmsAndTheRestIsWhatIsLeft) {
+  auto arm = [](const char* name, const char* status, double finish, double ik, double ceres, double merits,
+                double linearize, int steps) {
+    ArmSummary a;
+    a.arm = name, a.status = status, a.time_to_finish_ms = finish, a.ik_ms = ik;
+    a.solve.statistics.subproblem_ms = ceres, a.solve.statistics.evaluate_ms = merits;
+    a.solve.statistics.linearize_ms = linearize, a.solve.statistics.steps = steps;
+    return a;
+  };
+  auto trial = [](const char* method, std::vector<ArmSummary> arms) {
+    TrialSummary t;
+    t.method = method;
+    t.arms = std::move(arms);
+    return t;
+  };
+  const std::vector<TrialSummary> trials = {
+      trial("switchopt", {arm("right", "planned", 60, 10, 30, 10, 4, 30), arm("left", "not_needed", 55, 9, 1, 1, 1, 1)}),
+      trial("switchopt", {arm("right", "planned", 80, 20, 40, 12, 6, 40), arm("left", "no_reachable_grasp", 30, 30, 0, 0, 0, 0)}),
+      trial("ompl", {arm("right", "planned", 50, 25, 0, 0.5, 0, 0), arm("left", "planned", 40, 15, 0, 0.5, 0, 0)})};
+  const std::vector<TimeSplitRow> rows = TimeSplit(trials);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].method, "switchopt");  // Table I's order
+  EXPECT_EQ(rows[0].arms, 2);
+  EXPECT_DOUBLE_EQ(rows[0].finish_ms, 70);
+  EXPECT_DOUBLE_EQ(rows[0].ik_ms, 15);
+  EXPECT_DOUBLE_EQ(rows[0].subproblem_ms, 35);
+  EXPECT_DOUBLE_EQ(rows[0].evaluate_ms, 11);
+  EXPECT_DOUBLE_EQ(rows[0].linearize_ms, 5);
+  EXPECT_DOUBLE_EQ(rows[0].rest_ms, 4);
+  EXPECT_DOUBLE_EQ(rows[0].sqp_steps, 35);
+  EXPECT_EQ(rows[1].method, "ompl");
+  EXPECT_EQ(rows[1].arms, 2);
+  EXPECT_DOUBLE_EQ(rows[1].ik_ms, 20);
+  EXPECT_DOUBLE_EQ(rows[1].rest_ms, 45 - 20 - 0.5);
+  const std::string md = TimeSplitMarkdown(rows);
+  EXPECT_NE(md.find("| SwitchOpt (ours) (`switchopt`) | 2 | 70.0 | 15.0 | 35.0 | 11.0 | 5.0 | 4.0 | 35.0 |"), std::string::npos) << md;
+  EXPECT_EQ(TimeSplitMarkdown(TimeSplit({trial("single", {arm("right", "error", 5, 0, 0, 0, 0, 0)})})), "");
 }
 
 // Every trial counts: a trial that threw is a failure with its own column, not a hidden exclusion.

@@ -10,7 +10,7 @@ target_include_directories(switchopt_code_version PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(switchopt_code_version switchopt_code_version_file)
 
 add_library(switchopt_cli STATIC flags.cc output_dir.cc experiment_id.cc folder_lock.cc trial_flags.cc tuning_flag_table.cc shell_quote.cc trial_outputs.cc cmd_fk.cc cmd_scenes.cc cmd_trial.cc cmd_grasps.cc
-  cmd_render.cc cmd_import_grasps.cc cmd_bench.cc bench_inputs.cc cmd_report.cc bench_report.cc bench_runner.cc grasp_set_cache.cc bench_trials.cc results_file.cc benchmark_db.cc)
+  cmd_render.cc cmd_import_grasps.cc cmd_bench.cc bench_inputs.cc cmd_report.cc bench_report.cc time_split.cc bench_runner.cc grasp_set_cache.cc bench_trials.cc results_file.cc benchmark_db.cc)
 target_include_directories(switchopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(switchopt_cli PUBLIC switchopt_code_version switchopt_planner switchopt_render switchopt_grasp switchopt_sim nlohmann_json::nlohmann_json SQLite::SQLite3)
 

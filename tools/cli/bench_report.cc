@@ -13,22 +13,18 @@
 #include "planner/trial/arm_schedule.h"
 #include "planner/trial_data/trial_result_json.h"
 #include "tools/cli/results_file.h"
+#include "tools/cli/time_split.h"
 
 namespace switchopt {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Table I's row order; methods it does not know sort after these, by name.
 int MethodRank(const std::string& method) {
   static const std::vector<std::string> order = {"single", "multi", "switchopt-noexplore", "switchopt-fullseed", "switchopt",
                                                  "ompl", "ompl-sequential", "ompl-optimal"};
   const auto it = std::find(order.begin(), order.end(), method);
   return static_cast<int>(it - order.begin());
-}
-
-bool MethodBefore(const std::string& a, const std::string& b) {
-  return std::make_tuple(MethodRank(a), a) < std::make_tuple(MethodRank(b), b);
 }
 
 MethodRow Row(const std::string& group, const std::string& method, const std::vector<const TrialSummary*>& trials) {
@@ -176,6 +172,10 @@ std::string Csv(double v) {
 }
 
 }  // namespace
+
+bool MethodBefore(const std::string& a, const std::string& b) {
+  return std::make_tuple(MethodRank(a), a) < std::make_tuple(MethodRank(b), b);
+}
 
 TrialSummary SummaryFromJson(const nlohmann::json& line) { return SummaryFromResult(line, TrialResultFromJson(line)); }
 
@@ -369,6 +369,7 @@ std::string TableMarkdown(const ReportInput& input, const std::vector<MethodRow>
     for (const std::string& p : no_grasp_pairs) out << "- " << p << "\n";
     out << "\n";
   }
+  out << TimeSplitMarkdown(TimeSplit(input.trials));
   out << "## Per arm\n\nEach arm's own outcome in the same trials: what planning with that arm alone gave, timed from "
          "that arm's own start. The table above keeps the arm rule's answer of each trial; trials that failed "
          "before either arm planned (no holdable grasp at all, errors) are counted there only, and so is an arm "
