@@ -96,7 +96,7 @@ class World {
   const mjModel* grasp_chain_model() const { return chain_model_; }
   // The collision query's pairs and their grouping (sim/query_pair_index.h): built on the first call (from
   // any thread; the others wait for it) and shared by every CollisionQuery of this World, which otherwise
-  // rebuilt them for each query object (~0.2 ms each, several per trial).
+  // rebuilt them for each query object (~0.2-0.5 ms each, six or more per SwitchOpt arm).
   const QueryPairIndex& query_pair_index() const;
 
  private:
