@@ -1,17 +1,11 @@
 #include "planner/grasp/ik_cache.h"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
+#include "sim/wall_clock.h"
+
 namespace switchopt {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-}  // namespace
 
 IkCache::IkCache(const World& world, const GraspSet& grasps, const CollisionMargins& margins, IkOptions options,
                  uint64_t trial_seed)
@@ -30,7 +24,7 @@ IkSolution IkCache::Compute(GraspIk& solver, int i) const {
 const IkSolution& IkCache::Get(int i) {
   if (i < 0 || i >= size()) throw std::out_of_range("IkCache: candidate " + std::to_string(i) + " out of range");
   if (!results_[i]) {
-    const Clock::time_point t0 = Clock::now();
+    const WallClock::time_point t0 = WallClock::now();
     results_[i] = Compute(*solvers_[0], i);
     ++computed_;
     ms_ += MsSince(t0);
@@ -45,7 +39,7 @@ void IkCache::Prefetch(const std::vector<int>& indices, WorkerPool& pool, int sl
     if (!results_[i] && std::find(todo.begin(), todo.end(), i) == todo.end()) todo.push_back(i);
   }
   if (todo.empty()) return;
-  const Clock::time_point t0 = Clock::now();
+  const WallClock::time_point t0 = WallClock::now();
   slots = std::clamp(slots, 1, static_cast<int>(todo.size()));
   while (static_cast<int>(solvers_.size()) < slots)
     solvers_.push_back(std::make_unique<GraspIk>(world_, margins_, grasps_.object, options_));

@@ -1,9 +1,11 @@
 #include "planner/strategy/trial_context.h"
 
+#include "sim/wall_clock.h"
+
 namespace switchopt {
 
 double TrialRecorder::ElapsedMs() const {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  return MsSince(start_);
 }
 
 void TrialRecorder::ThrowIfStopped() const {

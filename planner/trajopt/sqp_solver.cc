@@ -8,6 +8,7 @@
 
 #include "planner/trajopt/affine_chain.h"
 #include "planner/trajopt/linearized_residuals.h"
+#include "sim/wall_clock.h"
 
 namespace switchopt {
 namespace {
@@ -42,11 +43,7 @@ ceres::Solver::Options SubproblemSolverOptions(const SqpOptions& o) {
 // SqpOptions::subproblem_warm_radius carries the LM radius up to this at most.
 constexpr double kMaxWarmRadius = 1e6;
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = WallClock;
 
 // Three significant digits, for the termination messages.
 std::string Num(double v) {

@@ -5,19 +5,16 @@
 
 #include "planner/strategy/trial_context.h"
 #include "planner/trial/trial.h"
+#include "sim/wall_clock.h"
 
 namespace switchopt {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 // Runs arm k into *out, turning what it throws into its status.
 void RunArm(const ArmRun& run, int k, const std::atomic<bool>* stop, int threads,
             std::chrono::steady_clock::time_point schedule_start, ArmOutcome* out) {
   const auto start = std::chrono::steady_clock::now();
-  out->start_ms = std::chrono::duration<double, std::milli>(start - schedule_start).count();
+  out->start_ms = MsBetween(schedule_start, start);
   try {
     out->result = run(k, stop, threads);
     out->status = kArmPlanned;
