@@ -98,13 +98,6 @@ std::vector<TrialSummary> PerArmTrials(const std::vector<TrialSummary>& trials) 
   return out;
 }
 
-std::string Fixed(double v, int decimals) {
-  if (std::isnan(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string MeanStd(const Stat& s, int decimals) {
   return s.n == 0 ? "–" : Fixed(s.mean, decimals) + " ± " + Fixed(s.std, decimals);
 }
@@ -175,6 +168,13 @@ std::string Csv(double v) {
 
 bool MethodBefore(const std::string& a, const std::string& b) {
   return std::make_tuple(MethodRank(a), a) < std::make_tuple(MethodRank(b), b);
+}
+
+std::string Fixed(double v, int decimals) {
+  if (std::isnan(v)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
 }
 
 TrialSummary SummaryFromJson(const nlohmann::json& line) { return SummaryFromResult(line, TrialResultFromJson(line)); }

@@ -85,6 +85,9 @@ std::vector<std::string> NoGraspPairs(const std::vector<TrialSummary>& trials);
 // Table I's row order of methods (CLI names); methods it does not know sort after these, by name.
 bool MethodBefore(const std::string& a, const std::string& b);
 
+// A table cell: v with `decimals` decimals, "–" for NaN (no value).
+std::string Fixed(double v, int decimals);
+
 // Table I's name of a method ("SwitchOpt (ours)"); the CLI name for unknown ones.
 std::string MethodDisplayName(const std::string& method);
 

@@ -1,21 +1,11 @@
 #include "tools/cli/time_split.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
 #include "planner/trial/arm_schedule.h"
 
 namespace switchopt {
-namespace {
-
-std::string Ms(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
-}  // namespace
 
 std::vector<TimeSplitRow> TimeSplit(const std::vector<TrialSummary>& trials) {
   std::map<std::string, TimeSplitRow> by_method;
@@ -57,9 +47,10 @@ std::string TimeSplitMarkdown(const std::vector<TimeSplitRow>& rows) {
       "Rest [ms] | SQP steps |\n"
       "|---|---|---|---|---|---|---|---|---|\n";
   for (const TimeSplitRow& r : rows)
-    out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + std::to_string(r.arms) + " | " + Ms(r.finish_ms) +
-           " | " + Ms(r.ik_ms) + " | " + Ms(r.subproblem_ms) + " | " + Ms(r.evaluate_ms) + " | " + Ms(r.linearize_ms) +
-           " | " + Ms(r.rest_ms) + " | " + Ms(r.sqp_steps) + " |\n";
+    out += "| " + MethodDisplayName(r.method) + " (`" + r.method + "`) | " + std::to_string(r.arms) + " | " +
+           Fixed(r.finish_ms, 1) + " | " + Fixed(r.ik_ms, 1) + " | " + Fixed(r.subproblem_ms, 1) + " | " +
+           Fixed(r.evaluate_ms, 1) + " | " + Fixed(r.linearize_ms, 1) + " | " + Fixed(r.rest_ms, 1) + " | " +
+           Fixed(r.sqp_steps, 1) + " |\n";
   return out + "\n";
 }
 
